@@ -1,0 +1,170 @@
+// duet/luax.h: the helpers every Lua binding uses (after LÖVE's runtime.h and liolib.c).
+//
+// Rules they enforce:
+//  - C++ exceptions never cross into Lua: a binding's body runs inside duet::lua::guard(),
+//    which catches and raises a Lua error after the try block has unwound.
+//  - Argument checks inside a guarded body throw (check_* below) instead of longjmp-ing over
+//    C++ destructors; their messages read like luaL_argerror's.
+//  - Classes are named metatables ("duet.Song") holding a std::shared_ptr<T>, with methods on
+//    __index, __gc and __tostring. Any plug-in can check an object another plug-in pushed,
+//    because the types live in libduet.
+//  - Options come as tables; an unknown key is an error that lists the valid ones.
+#pragma once
+
+#include <lua.hpp>
+
+#include <initializer_list>
+#include <memory>
+#include <new>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "duet/error.h"
+
+namespace duet::lua {
+
+// Thrown by the check_* helpers; guard() raises its message as a Lua error.
+class ArgError : public Error {
+public:
+    using Error::Error;
+};
+
+// "bad argument #arg to 'fname' (message)", with the function name found as luaL_argerror does.
+[[noreturn]] void arg_error(lua_State* L, int arg, std::string_view message);
+// "bad argument #arg to 'fname' (tname expected, got typename)".
+[[noreturn]] void type_error(lua_State* L, int arg, std::string_view tname);
+
+// Runs body(), which returns the number of results; any exception becomes a Lua error.
+template <class Body>
+int guard(lua_State* L, Body&& body) {
+    try {
+        return body();
+    } catch (const std::bad_alloc&) {
+        lua_pushliteral(L, "not enough memory");
+    } catch (const std::exception& e) {
+        lua_pushstring(L, e.what());
+    } catch (...) {
+        lua_pushliteral(L, "unknown C++ exception");
+    }
+    return lua_error(L);
+}
+
+std::string check_string(lua_State* L, int arg);
+double check_number(lua_State* L, int arg);
+long long check_integer(lua_State* L, int arg);
+bool check_boolean(lua_State* L, int arg);
+void check_table(lua_State* L, int arg);
+std::string opt_string(lua_State* L, int arg, std::string_view def);
+double opt_number(lua_State* L, int arg, double def);
+long long opt_integer(lua_State* L, int arg, long long def);
+
+// ---- classes ---------------------------------------------------------------------------
+
+// Creates (or extends) the metatable `name` with these methods on __index, a __gc that
+// releases the shared_ptr<T>, and a __tostring "name: 0x...". Call once per binding file.
+template <class T>
+void define_class(lua_State* L, const char* name, const luaL_Reg* methods);
+
+template <class T>
+void push_object(lua_State* L, const char* name, std::shared_ptr<T> object);
+
+// The object at `arg`, which must carry the metatable `name`; throws an ArgError otherwise
+// ("duet.Song expected, got table").
+template <class T>
+const std::shared_ptr<T>& check_object(lua_State* L, int arg, const char* name);
+
+// The object if the value at `arg` carries metatable `name`, else nullptr.
+template <class T>
+std::shared_ptr<T> test_object(lua_State* L, int arg, const char* name);
+
+// ---- option tables ---------------------------------------------------------------------
+
+// Reads a table of named options, checking names and types:
+//
+//     Options o(L, 1, "danceplan.generate", {"song", "rules", "moves", "seed"});
+//     auto seed = o.integer("seed", 7);
+//
+// Unknown keys fail with "danceplan.generate: unknown option 'sead' (did you mean 'seed'?;
+// expected one of: song, rules, moves, seed)". Wrong types name the option.
+class Options {
+public:
+    Options(lua_State* L, int arg, std::string fname, std::initializer_list<const char*> known);
+    bool has(const char* key) const;
+    double number(const char* key, double def) const;
+    long long integer(const char* key, long long def) const;
+    bool boolean(const char* key, bool def) const;
+    std::string string(const char* key, std::string_view def) const;
+    // One of `choices` (an error lists them).
+    std::string choice(const char* key, std::string_view def, std::initializer_list<const char*> choices) const;
+    // Pushes the field's value (nil if absent) and returns its Lua type.
+    int push(const char* key) const;
+    // A required field (an error says so when missing).
+    void require(const char* key) const;
+    int index() const { return arg_; }
+    const std::string& function_name() const { return fname_; }
+    [[noreturn]] void fail(const char* key, std::string_view expected) const;
+
+private:
+    lua_State* L_;
+    int arg_;
+    std::string fname_;
+};
+
+// Sets t[key] = value on the table at the top of the stack.
+void set_field(lua_State* L, const char* key, double value);
+void set_field(lua_State* L, const char* key, long long value);
+void set_field(lua_State* L, const char* key, int value);
+void set_field(lua_State* L, const char* key, const std::string& value);
+void set_field(lua_State* L, const char* key, const char* value);
+void set_field_bool(lua_State* L, const char* key, bool value);
+
+// Registers `functions` as a new module table and pushes it (luaL_newlib with a guard
+// against a nil table).
+void new_module(lua_State* L, const luaL_Reg* functions);
+
+// ---- implementation of the templates ----------------------------------------------------
+
+namespace detail {
+template <class T>
+int gc(lua_State* L) {
+    auto* slot = static_cast<std::shared_ptr<T>*>(lua_touserdata(L, 1));
+    if (slot) slot->~shared_ptr<T>();
+    return 0;
+}
+int tostring(lua_State* L);
+void define_metatable(lua_State* L, const char* name, const luaL_Reg* methods, lua_CFunction gc);
+[[noreturn]] void object_error(lua_State* L, int arg, const char* name);
+} // namespace detail
+
+template <class T>
+void define_class(lua_State* L, const char* name, const luaL_Reg* methods) {
+    detail::define_metatable(L, name, methods, &detail::gc<T>);
+}
+
+template <class T>
+void push_object(lua_State* L, const char* name, std::shared_ptr<T> object) {
+    void* mem = lua_newuserdatauv(L, sizeof(std::shared_ptr<T>), 0);
+    new (mem) std::shared_ptr<T>(std::move(object));
+    if (luaL_getmetatable(L, name) != LUA_TTABLE) {
+        lua_pop(L, 1);
+        detail::define_metatable(L, name, nullptr, &detail::gc<T>);
+        luaL_getmetatable(L, name);
+    }
+    lua_setmetatable(L, -2);
+}
+
+template <class T>
+std::shared_ptr<T> test_object(lua_State* L, int arg, const char* name) {
+    auto* slot = static_cast<std::shared_ptr<T>*>(luaL_testudata(L, arg, name));
+    return slot ? *slot : nullptr;
+}
+
+template <class T>
+const std::shared_ptr<T>& check_object(lua_State* L, int arg, const char* name) {
+    auto* slot = static_cast<std::shared_ptr<T>*>(luaL_testudata(L, arg, name));
+    if (!slot || !*slot) detail::object_error(L, arg, name);
+    return *slot;
+}
+
+} // namespace duet::lua

@@ -1,0 +1,1 @@
+duet_add_plugin(viewer SOURCES plugin.cpp)

@@ -1,0 +1,65 @@
+# Tests: doctest unit tests (tests/unit/<area>), Lua scripts run by the real duet binary
+# (tests/lua/*.lua), end-to-end runs (tests/e2e), benchmarks (tests/bench) and fuzz targets
+# (tests/fuzz). Every test sees DUET_SOURCE_DIR and DUET_SHARED_DIR (../shared, may be absent).
+find_package(doctest REQUIRED)
+set(DUET_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared CACHE PATH "The shared data folder (mocap, songs, fixtures)")
+set(DUET_TEST_ENV
+  "DUET_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  "DUET_SHARED_DIR=${DUET_SHARED_DIR}"
+  "DUET_BINARY_DIR=${PROJECT_BINARY_DIR}"
+  "DUET_EXE=$<TARGET_FILE:duet>"
+  "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0"
+  "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+
+add_library(duet_doctest_main STATIC unit/doctest_main.cpp)
+target_link_libraries(duet_doctest_main PUBLIC doctest::doctest libduet)
+target_include_directories(duet_doctest_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+
+# duet_add_test(NAME SOURCES file... [LIBS target...] [LABELS label...])
+function(duet_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE duet_doctest_main ${T_LIBS})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${DUET_TEST_ENV}" SKIP_RETURN_CODE 77)
+  if(T_LABELS)
+    set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
+  endif()
+endfunction()
+
+# duet_add_lua_test(FILE): runs `duet FILE` from the source folder; a script that calls
+# os.exit(77) is reported as skipped.
+function(duet_add_lua_test file)
+  get_filename_component(stem ${file} NAME_WE)
+  add_test(NAME lua.${stem} COMMAND duet ${file} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(lua.${stem} PROPERTIES ENVIRONMENT "${DUET_TEST_ENV}" SKIP_RETURN_CODE 77)
+endfunction()
+
+file(GLOB DUET_LUA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lua/*.lua)
+foreach(t ${DUET_LUA_TESTS})
+  duet_add_lua_test(${t})
+endforeach()
+
+add_subdirectory(plugins)
+# DUET_UNIT_TESTS picks a subset of tests/unit/<area> (default: all of them).
+set(DUET_UNIT_TESTS "" CACHE STRING "The tests/unit areas to build (empty: all)")
+file(GLOB DUET_UNIT_DIRS CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
+foreach(dir ${DUET_UNIT_DIRS})
+  get_filename_component(area ${dir} NAME)
+  if(DUET_UNIT_TESTS AND NOT area IN_LIST DUET_UNIT_TESTS)
+    continue()
+  endif()
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/CMakeLists.txt)
+  add_subdirectory(e2e)
+endif()
+if(DUET_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+if(DUET_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,45 @@
+// Atomic writes and the refusal to overwrite inputs.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "duet/error.h"
+#include "duet/files.h"
+#include "test_support.h"
+
+namespace fs = std::filesystem;
+
+TEST_CASE("write_file_atomic writes whole files and leaves no temporary behind") {
+    std::string dir = duet::test::temp_dir("files");
+    std::string path = dir + "/out.txt";
+    duet::write_file_atomic(path, "first");
+    duet::write_file_atomic(path, "second, longer");
+    CHECK(duet::read_file(path) == "second, longer");
+    int entries = 0;
+    for (auto& e : fs::directory_iterator(dir)) (void)e, ++entries;
+    CHECK(entries == 1);
+    fs::remove_all(dir);
+}
+
+TEST_CASE("an input of this run is never overwritten") {
+    std::string dir = duet::test::temp_dir("inputs");
+    std::string path = dir + "/in.txt";
+    std::ofstream(path) << "precious";
+    CHECK(duet::read_file(path) == "precious");
+    CHECK_THROWS_WITH_AS(duet::write_file_atomic(dir + "/./in.txt", "x"),
+                         doctest::Contains("refusing to write over an input of this run"), duet::Error);
+    CHECK(duet::read_file(path) == "precious");
+    fs::remove_all(dir);
+}
+
+TEST_CASE("read errors name the file") {
+    CHECK_THROWS_WITH_AS(duet::read_file("/nonexistent/x.mid"), "/nonexistent/x.mid: cannot open: No such file or directory",
+                         duet::Error);
+    std::string dir = duet::test::temp_dir("limit");
+    std::ofstream(dir + "/big") << std::string(100, 'x');
+    CHECK_THROWS_WITH_AS(duet::read_file(dir + "/big", 10), doctest::Contains("file too large"), duet::Error);
+    CHECK_THROWS_WITH_AS(duet::write_file_atomic(dir + "/no/such/dir/x", "x"), doctest::Contains("cannot write"),
+                         duet::Error);
+    fs::remove_all(dir);
+}

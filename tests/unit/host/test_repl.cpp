@@ -1,0 +1,121 @@
+// The REPL through a pseudo-terminal, as a person at a terminal uses it.
+#include <doctest/doctest.h>
+
+#include <poll.h>
+#include <pty.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <string>
+
+#include "test_support.h"
+
+namespace {
+
+// A duet REPL on a pty: send lines, wait for text, collect the exit status.
+class Terminal {
+public:
+    Terminal() {
+        home_ = duet::test::temp_dir("repl-home");
+        pid_ = forkpty(&fd_, nullptr, nullptr, nullptr);
+        if (pid_ == 0) {
+            setenv("HOME", home_.c_str(), 1);
+            setenv("TERM", "dumb", 1);
+            const char* exe = std::getenv("DUET_EXE");
+            execl(exe, exe, static_cast<char*>(nullptr));
+            _exit(127);
+        }
+    }
+    ~Terminal() {
+        if (pid_ > 0 && !exited_) {
+            kill(pid_, SIGKILL);
+            waitpid(pid_, nullptr, 0);
+        }
+        close(fd_);
+    }
+    // libedit switches the terminal mode after printing its prompt, with a flush of pending
+    // input (TCSAFLUSH); keys typed in that instant are lost, as they would be for a person.
+    // So wait a moment after a prompt before typing.
+    void send(const std::string& text) {
+        usleep(100000);
+        (void)!write(fd_, text.data(), text.size());
+    }
+    // Reads until `text` appears after what was already consumed, or 10 s pass.
+    bool wait_for(const std::string& text) {
+        auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+        while (std::chrono::steady_clock::now() < deadline) {
+            size_t at = seen_.find(text, consumed_);
+            if (at != std::string::npos) {
+                consumed_ = at + text.size();
+                return true;
+            }
+            pollfd p{fd_, POLLIN, 0};
+            if (poll(&p, 1, 100) > 0) {
+                char buffer[4096];
+                ssize_t n = read(fd_, buffer, sizeof buffer);
+                if (n <= 0) return false;
+                seen_.append(buffer, size_t(n));
+            }
+        }
+        return false;
+    }
+    int exit_status() {
+        int status = 0;
+        auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+        while (std::chrono::steady_clock::now() < deadline) {
+            pid_t r = waitpid(pid_, &status, WNOHANG);
+            if (r == pid_) {
+                exited_ = true;
+                return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+            }
+            char buffer[4096];
+            pollfd p{fd_, POLLIN, 0};
+            ssize_t n = poll(&p, 1, 100) > 0 ? read(fd_, buffer, sizeof buffer) : 0;
+            if (n > 0) seen_.append(buffer, size_t(n));
+            usleep(10000);
+        }
+        return -2;
+    }
+    const std::string& output() const { return seen_; }
+    const std::string& home() const { return home_; }
+
+private:
+    int fd_ = -1;
+    pid_t pid_ = -1;
+    bool exited_ = false;
+    std::string seen_;
+    size_t consumed_ = 0;
+    std::string home_;
+};
+
+} // namespace
+
+TEST_CASE("the REPL evaluates, continues, survives errors and exits on Ctrl-D") {
+    if (!std::getenv("DUET_EXE")) {
+        MESSAGE("DUET_EXE is not set: run through ctest");
+        return;
+    }
+    Terminal t;
+    REQUIRE(t.wait_for("> "));
+    t.send("1+1\n");
+    CHECK(t.wait_for("2\r\n"));
+    REQUIRE(t.wait_for("> "));
+    t.send("for i = 1, 3 do\n");
+    CHECK(t.wait_for(">> "));  // unfinished input waits for more
+    t.send("io.write(i * 10, ' ') end\n");
+    CHECK(t.wait_for("10 20 30"));
+    REQUIRE(t.wait_for("> "));
+    t.send("error('oops')\n");
+    CHECK(t.wait_for("oops"));
+    CHECK(t.wait_for("stack traceback"));
+    REQUIRE(t.wait_for("> "));
+    t.send("return 6 * 7, 'next'\n");
+    CHECK(t.wait_for("42\tnext"));  // the next line still works
+    REQUIRE(t.wait_for("> "));
+    t.send("\x04");  // Ctrl-D
+    CHECK(t.exit_status() == 0);
+    CHECK(std::filesystem::exists(t.home() + "/.duet_history"));
+}
