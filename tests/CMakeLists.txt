@@ -42,12 +42,12 @@ foreach(t ${DUET_LUA_TESTS})
 endforeach()
 
 add_subdirectory(plugins)
-# DUET_UNIT_TESTS picks a subset of tests/unit/<area> (default: all of them).
-set(DUET_UNIT_TESTS "" CACHE STRING "The tests/unit areas to build (empty: all)")
+# DUET_TEST_AREAS picks a subset of tests/unit/<area> and tests/bench/<area> (default: all).
+set(DUET_TEST_AREAS "" CACHE STRING "The tests/unit and tests/bench areas to build (empty: all)")
 file(GLOB DUET_UNIT_DIRS CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
 foreach(dir ${DUET_UNIT_DIRS})
   get_filename_component(area ${dir} NAME)
-  if(DUET_UNIT_TESTS AND NOT area IN_LIST DUET_UNIT_TESTS)
+  if(DUET_TEST_AREAS AND NOT area IN_LIST DUET_TEST_AREAS)
     continue()
   endif()
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)

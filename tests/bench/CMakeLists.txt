@@ -1,0 +1,21 @@
+# Benchmarks (Google Benchmark): not tests; run them by hand, e.g.
+#   ./build/tests/bench/bench_host --benchmark_min_time=2
+# Each tests/bench/<area>/ folder with a CMakeLists.txt adds its own executables.
+find_package(benchmark REQUIRED)
+function(duet_add_benchmark name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE benchmark::benchmark libduet ${B_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bench)
+endfunction()
+file(GLOB DUET_BENCH_DIRS CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${DUET_BENCH_DIRS})
+  get_filename_component(area ${dir} NAME)
+  if(DUET_TEST_AREAS AND NOT area IN_LIST DUET_TEST_AREAS)
+    continue()
+  endif()
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
