@@ -48,9 +48,11 @@ if(DUET_TESTS)
 endif()
 
 # Install: duet, libduet, the plug-ins, the SDK headers, lua/, media/, and the CMake package.
-install(DIRECTORY lua/ DESTINATION ${CMAKE_INSTALL_DATADIR}/duet/lua)
-install(DIRECTORY media/ DESTINATION ${CMAKE_INSTALL_DATADIR}/duet/media)
-install(DIRECTORY scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/duet/scripts)
+foreach(dir lua media scripts)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${dir})
+    install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/duet/${dir})
+  endif()
+endforeach()
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/duetConfig.cmake.in
   ${PROJECT_BINARY_DIR}/duetConfig.cmake
