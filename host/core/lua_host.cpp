@@ -42,18 +42,19 @@ int open_plugin_module(lua_State* L) {
 }
 
 // package.searchers entry: finds the plug-in providing the module and initializes it.
-int plugin_searcher(lua_State* L) {
-    std::string name = luaL_checkstring(L, 1);
+// Pushes its results and returns how many, or -1 after pushing an error message; it holds
+// C++ strings, so the caller raises the error once they are gone (lua_error longjmps).
+int search_plugin(lua_State* L, const char* name) {
     Host& host = host_of(L);
     PluginRecord* record = host.find_module(name);
     if (!record) {
-        lua_pushfstring(L, "no duet plug-in provides '%s'", name.c_str());
+        lua_pushfstring(L, "no duet plug-in provides '%s'", name);
         return 1;
     }
     if (!host.init(*record)) {
-        std::string message = "module '" + name + "': plug-in " + record->error;
+        std::string message = std::string("module '") + name + "': plug-in " + record->error;
         lua_pushlstring(L, message.data(), message.size());
-        return lua_error(L);
+        return -1;
     }
     if (!record->entry->open_lua) {
         lua_pushfstring(L, "plug-in %s has no Lua module", record->file.c_str());
@@ -63,6 +64,12 @@ int plugin_searcher(lua_State* L) {
     lua_pushcclosure(L, open_plugin_module, 1);
     lua_pushstring(L, record->file.c_str());
     return 2;
+}
+
+int plugin_searcher(lua_State* L) {
+    const char* name = luaL_checkstring(L, 1);
+    int results = search_plugin(L, name);
+    return results < 0 ? lua_error(L) : results;
 }
 
 // duet.plugins(): loads every plug-in; returns a list of {id, version, file, description, module, status, error}.
