@@ -1,0 +1,61 @@
+// duet/footplan.h: timed footprints per dancer — what StepSpace synthesizes motion from.
+//
+// Filled from a DancePlan and a Song by the stepspace plug-in (thesis 4.2); read by synthesis,
+// evaluation and the viewer. Data only.
+//
+// Units and frames: placements are in the WORLD, x and z in centimetres on the floor (Y up),
+// yaw in RADIANS about +Y, counter-clockwise seen from above positive, a yaw θ facing
+// (cos θ, 0, -sin θ) — the conventions of duet/motion.h. A foot's own frame has +X forward and
+// +Z to its right (FORMATS.md). Times in seconds from the start of the song.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace duet {
+
+enum class Foot : int { Left = 0, Right = 1 };
+
+inline Foot other_foot(Foot f) { return f == Foot::Left ? Foot::Right : Foot::Left; }
+inline const char* foot_name(Foot f) { return f == Foot::Left ? "left" : "right"; }
+
+// Where a foot stands on the floor (world).
+struct FootPlacement {
+    double x = 0;    // cm
+    double z = 0;    // cm
+    double yaw = 0;  // radians
+};
+
+// One step of one foot. Its time line:
+//   start ── stance (both feet down) ── lift_off ── swing ── touch_down ── stance ── end
+struct Footstep {
+    Foot foot = Foot::Left;  // the active (swinging) foot
+    FootPlacement f0;        // the active foot before lift-off
+    FootPlacement f1;        // the active foot after touch-down
+    FootPlacement sup;       // the support foot, planted for the whole step
+    double start = 0;        // seconds: beginning of the stance before lift-off
+    double lift_off = 0;     // seconds
+    double touch_down = 0;   // seconds (on the beat)
+    double end = 0;          // seconds: end of the stance after touch-down
+    int beat = -1;           // 0-based song beat of the touch-down, -1 if none
+    std::string move;        // the danceplan move it belongs to ("" if none)
+
+    double stance_before() const { return lift_off - start; }
+    double swing() const { return touch_down - lift_off; }
+    double stance_after() const { return end - touch_down; }
+};
+
+// All steps of one dancer, in time order.
+struct DancerFootplan {
+    std::string dancer;          // "leader" or "partner"
+    FootPlacement left, right;   // both feet at time 0, before the first step
+    std::vector<Footstep> steps;
+    double duration = 0;         // seconds
+};
+
+struct Footplan {
+    DancerFootplan leader;
+    DancerFootplan partner;
+};
+
+} // namespace duet

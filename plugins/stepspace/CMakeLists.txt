@@ -1,0 +1,18 @@
+# stepspace: motion files, footstep detection, the step database and (later) synthesis.
+# Domain code goes into duet_stepspace_core (add new .cpp files to the list below); the
+# plug-in module holds only the entry and the Lua bindings.
+find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+
+add_library(duet_stepspace_core STATIC
+  bvh.cpp
+  contacts.cpp
+  steps.cpp
+  step_database.cpp
+  procedural_steps.cpp
+)
+target_link_libraries(duet_stepspace_core PUBLIC libduet)
+target_include_directories(duet_stepspace_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GLM_INCLUDE_DIR})
+
+duet_add_plugin(stepspace
+  SOURCES plugin.cpp wrap_Motion.cpp wrap_StepDatabase.cpp
+  LIBS duet_stepspace_core)

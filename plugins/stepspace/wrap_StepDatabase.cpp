@@ -1,0 +1,118 @@
+// Lua binding of duet.StepDatabase.
+//
+//   stepspace.database{ "a.bvh", "b.bvh", ... } -> StepDatabase   (from BVH clips)
+//   stepspace.database()                        -> the built-in example steps
+//   stepspace.load_database(path)               -> from a cache file written by :save
+//   db:size()  db:clips() -> paths  db:save(path)
+//   db:query{foot="left", f0x=, f0z=, f0yaw=, f1x=, f1z=, f1yaw=, stance_before=, swing=,
+//            stance_after=, root_yaw=, k=1} -> { {step=, distance=, clip=, mirrored=,
+//            lift_off=, touch_down= (seconds in the clip)}, ... }  nearest first
+//   Lengths in cm, angles in radians, times in seconds; missing parameters count as 0.
+#include "step_database.h"
+
+#include "duet/luax.h"
+
+namespace duet::stepspace {
+
+namespace {
+
+constexpr const char* kDatabase = "duet.StepDatabase";
+
+const std::shared_ptr<StepDatabase>& self(lua_State* L) { return lua::check_object<StepDatabase>(L, 1, kDatabase); }
+
+int database(lua_State* L) {
+    return lua::guard(L, [&] {
+        if (lua_isnoneornil(L, 1)) {
+            lua::push_object(L, kDatabase, std::make_shared<StepDatabase>(builtin_database()));
+            return 1;
+        }
+        lua::check_table(L, 1);
+        std::vector<std::string> paths;
+        const lua_Integer n = luaL_len(L, 1);
+        for (lua_Integer i = 1; i <= n; ++i) {
+            if (lua_rawgeti(L, 1, i) != LUA_TSTRING) {
+                std::string got = luaL_typename(L, -1);
+                lua_pop(L, 1);
+                throw lua::ArgError("stepspace.database: entry " + std::to_string(i) + ": a BVH path (string) expected, got " + got);
+            }
+            paths.push_back(lua_tostring(L, -1));
+            lua_pop(L, 1);
+        }
+        if (paths.empty()) throw lua::ArgError("stepspace.database: an empty list (expected BVH paths, or no argument for the built-in set)");
+        lua::push_object(L, kDatabase, std::make_shared<StepDatabase>(StepDatabase::from_files(paths)));
+        return 1;
+    });
+}
+
+int load_database(lua_State* L) {
+    return lua::guard(L, [&] {
+        lua::push_object(L, kDatabase, std::make_shared<StepDatabase>(StepDatabase::load(lua::check_string(L, 1))));
+        return 1;
+    });
+}
+
+int size(lua_State* L) {
+    return lua::guard(L, [&] { lua_pushinteger(L, self(L)->size()); return 1; });
+}
+
+int clips(lua_State* L) {
+    return lua::guard(L, [&] {
+        const auto& c = self(L)->clips();
+        lua_createtable(L, int(c.size()), 0);
+        for (size_t i = 0; i < c.size(); ++i) {
+            lua_pushstring(L, c[i].path.c_str());
+            lua_rawseti(L, -2, lua_Integer(i + 1));
+        }
+        return 1;
+    });
+}
+
+int save(lua_State* L) {
+    return lua::guard(L, [&] { self(L)->save(lua::check_string(L, 2)); return 0; });
+}
+
+int query(lua_State* L) {
+    return lua::guard(L, [&] {
+        const StepDatabase& db = *self(L);
+        lua::Options o(L, 2, "StepDatabase:query", {"foot", "k", "f0x", "f0z", "f0yaw", "f1x", "f1z", "f1yaw",
+                                                   "stance_before", "swing", "stance_after", "root_yaw"});
+        const Foot foot = o.choice("foot", "left", {"left", "right"}) == "left" ? Foot::Left : Foot::Right;
+        const long long k = o.integer("k", 1);
+        if (k < 1) o.fail("k", "a positive integer");
+        StepParams p;
+        p.f0x = o.number("f0x", 0), p.f0z = o.number("f0z", 0), p.f0yaw = o.number("f0yaw", 0);
+        p.f1x = o.number("f1x", 0), p.f1z = o.number("f1z", 0), p.f1yaw = o.number("f1yaw", 0);
+        p.stance_before = o.number("stance_before", 0), p.swing = o.number("swing", 0), p.stance_after = o.number("stance_after", 0);
+        p.root_yaw = o.number("root_yaw", 0);
+        std::vector<StepMatch> found = db.query(p, foot, int(std::min<long long>(k, 1 << 30)));
+        lua_createtable(L, int(found.size()), 0);
+        for (size_t i = 0; i < found.size(); ++i) {
+            const Step& s = db.steps()[size_t(found[i].step)];
+            const double dt = db.clips()[size_t(s.clip)].frame_time;
+            lua_createtable(L, 0, 8);
+            lua::set_field(L, "step", found[i].step + 1);
+            lua::set_field(L, "distance", found[i].distance);
+            lua::set_field(L, "clip", db.clips()[size_t(s.clip)].path);
+            lua::set_field(L, "foot", foot_name(s.foot));
+            lua::set_field_bool(L, "mirrored", s.mirrored);
+            lua::set_field(L, "lift_off", s.lift_off * dt);
+            lua::set_field(L, "touch_down", s.touch_down * dt);
+            lua::set_field(L, "f1x", s.params.f1x), lua::set_field(L, "f1z", s.params.f1z), lua::set_field(L, "f1yaw", s.params.f1yaw);
+            lua_rawseti(L, -2, lua_Integer(i + 1));
+        }
+        return 1;
+    });
+}
+
+} // namespace
+
+// Called by open_module with the module table on top of the stack.
+int open_database_api(lua_State* L) {
+    static const luaL_Reg methods[] = {{"size", size}, {"clips", clips}, {"save", save}, {"query", query}, {nullptr, nullptr}};
+    lua::define_class<StepDatabase>(L, kDatabase, methods);
+    static const luaL_Reg functions[] = {{"database", database}, {"load_database", load_database}, {nullptr, nullptr}};
+    luaL_setfuncs(L, functions, 0);
+    return 0;
+}
+
+} // namespace duet::stepspace
