@@ -24,7 +24,7 @@ std::string at_byte(std::string_view path, long long offset, std::string_view me
 
 // The known name closest to `name` by edit distance, or "" when none is plausibly meant.
 std::string closest_name(std::string_view name, const std::vector<std::string>& known);
-// ", did you mean X?" or "" — for appending to "no such ..." messages.
+// "; did you mean X?" or "" — for appending to "no such ..." messages.
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& known);
 
 } // namespace duet

@@ -1,0 +1,45 @@
+// danceplan.cpp: the small helpers of the DancePlan vocabulary type (duet/danceplan.h).
+#include "duet/danceplan.h"
+
+namespace duet {
+
+const char* ik_hand_name(IKHand hand) {
+    switch (hand) {
+    case IKHand::Both: return "Both";
+    case IKHand::Left: return "Left";
+    case IKHand::Right: return "Right";
+    case IKHand::None: break;
+    }
+    return "None";
+}
+
+static bool same_letters(std::string_view a, std::string_view b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i) {
+        auto lower = [](char c) { return (c >= 'A' && c <= 'Z') ? char(c - 'A' + 'a') : c; };
+        if (lower(a[i]) != lower(b[i])) return false;
+    }
+    return true;
+}
+
+bool ik_hand_from_name(std::string_view name, IKHand& hand) {
+    for (IKHand h : {IKHand::Both, IKHand::Left, IKHand::Right}) {
+        if (same_letters(name, ik_hand_name(h))) {
+            hand = h;
+            return true;
+        }
+    }
+    return false;
+}
+
+double DancePlan::time_of(const PlanBeat& b) const {
+    if (b.time) return *b.time;
+    return beats_per_second > 0 ? (b.beat - 1) / beats_per_second : 0.0;
+}
+
+int DancePlan::song_beats() const {
+    int last = beats.empty() ? 0 : beats.back().beat;
+    return last + still_beats.value_or(0);
+}
+
+} // namespace duet

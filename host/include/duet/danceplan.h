@@ -1,0 +1,88 @@
+// duet/danceplan.h: a danceplan — paired leader/partner footsteps, one entry per beat (thesis 3.1).
+//
+// Filled by the danceplan plug-in (generated from rules + moves + a Song, or read from a
+// danceplan.xml); read by stepspace (footplans), ik (hand states) and the viewer. Data only:
+// the reader, writer and generator live in plugins/danceplan.
+//
+// Conventions (FORMATS.md): a step's x, z are where the active foot lands relative to the
+// support foot, in the support foot's frame (+x forward, +z right, centimetres), already
+// multiplied out (direction x size); rot is the active foot's yaw relative to the support foot,
+// degrees, (-180, 180]. Each dancer's step is in that dancer's own frame.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace duet {
+
+// Which hands are under IK during a step. The plan file's IK attribute holds the number:
+// 0 = none (the appendix plan writes 0 for TurnRight_P, whose steps have no <IK>), 1 = both
+// (the appendix writes 1 for Mambo_P's <IK Hand="Both">), 2 = left, 3 = right.
+enum class IKHand : int { None = 0, Both = 1, Left = 2, Right = 3 };
+
+// "None", "Both", "Left", "Right".
+const char* ik_hand_name(IKHand hand);
+// The hand for a moves file's Hand attribute ("Both", "Left", "Right"; case-insensitive);
+// false when it names none of them.
+bool ik_hand_from_name(std::string_view name, IKHand& hand);
+
+struct IKState {
+    IKHand hand = IKHand::None;
+    std::string target = "Opposite";  // the other dancer's corresponding wrist by default
+    bool on() const { return hand != IKHand::None; }
+    bool operator==(const IKState&) const = default;
+};
+
+// Foot codes of a step (the moves and plan files' Foot attribute).
+constexpr int kFootLeft = 0;
+constexpr int kFootRight = 1;
+constexpr int kFootNone = 2;  // a null step: nobody moves on this beat
+
+// One dancer's step on one beat.
+struct PlanStep {
+    std::string move;   // the move this step belongs to (ParentMove)
+    int move_beat = 1;  // 1-based beat inside that move (MoveBeat)
+    int foot = kFootNone;
+    double x = 0, z = 0, rot = 0;
+    IKState ik;
+    bool operator==(const PlanStep&) const = default;
+};
+
+// One beat of the plan: a leader step and a partner step, each present or absent.
+struct PlanBeat {
+    int beat = 1;                 // DanceBeat: the 1-based beat of the song
+    std::optional<double> time;   // seconds from the start of the song (our files' Time)
+    std::optional<PlanStep> leader;
+    std::optional<PlanStep> partner;
+    int line = 0;                 // where it was read from (0: made in memory); not compared
+
+    bool operator==(const PlanBeat& o) const {
+        return beat == o.beat && time == o.time && leader == o.leader && partner == o.partner;
+    }
+};
+
+struct DancePlan {
+    int moves = 0;                      // Moves: number of leader moves in the plan
+    double beats_per_second = 1;        // BeatsPerSecond: the song's mean tempo
+    std::optional<uint64_t> seed;       // Seed: the generator's seed (absent when hand-written)
+    std::optional<std::string> song;    // Song: path of the song it was made for
+    std::optional<int> still_beats;     // StillBeats: song beats after the last move, undanced
+    std::vector<PlanBeat> beats;        // in increasing beat order
+    std::string source;                 // file it was read from ("" in memory); not compared
+    std::vector<std::string> warnings;  // what generation reported; not saved, not compared
+
+    bool operator==(const DancePlan& o) const {
+        return moves == o.moves && beats_per_second == o.beats_per_second && seed == o.seed &&
+               song == o.song && still_beats == o.still_beats && beats == o.beats;
+    }
+
+    // A beat's time: its own, else from BeatsPerSecond counted from beat 1 at time 0.
+    double time_of(const PlanBeat& b) const;
+    // The song's beat count the plan covers: the last beat plus the still beats after it.
+    int song_beats() const;
+};
+
+} // namespace duet

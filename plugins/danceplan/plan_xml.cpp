@@ -1,0 +1,239 @@
+// plan_xml.cpp: reading and writing danceplan files.
+#include "plan_xml.h"
+
+#include <charconv>
+#include <limits>
+
+#include "duet/error.h"
+#include "moves.h"
+#include "xml_util.h"
+
+namespace duet::danceplan {
+
+using tinyxml2::XMLElement;
+
+// ---- reading --------------------------------------------------------------------------------
+
+namespace {
+
+constexpr long long kMaxBeat = std::numeric_limits<int>::max();
+
+IKHand ik_code(const XmlFile& f, const XMLElement& e) {
+    return IKHand(f.integer(e, "IK", 0, 3));
+}
+
+// The attributes every step has: ParentMove, Foot, X, Z, Rot and the IK extras.
+void read_step_body(const XmlFile& f, const XMLElement& e, PlanStep& s, bool ik_required) {
+    s.move = f.name(e, "ParentMove");
+    s.foot = f.integer(e, "Foot", 0, 2);
+    s.x = f.number(e, "X");
+    s.z = f.number(e, "Z");
+    s.rot = f.number(e, "Rot");
+    if (ik_required || e.Attribute("IK")) s.ik.hand = ik_code(f, e);
+    if (e.Attribute("IKTarget")) s.ik.target = f.name(e, "IKTarget");
+}
+
+class PlanReader {
+public:
+    PlanReader(const XmlFile& f, DancePlan& plan) : f_(f), plan_(plan) {}
+
+    void leader(const XMLElement& e) {
+        f_.check_attributes(e, {"DanceBeat", "ParentMove", "MoveBeat", "Foot", "X", "Z", "Rot", "IK", "IKTarget", "Time"});
+        PlanBeat& b = start(e);
+        PlanStep s;
+        s.move_beat = f_.integer(e, "MoveBeat", 1, kMaxMoveBeats);
+        read_step_body(f_, e, s, false);
+        b.leader = std::move(s);
+        f_.for_each_child(e, {"PartnerStep"}, [&](const XMLElement& p) {
+            if (b.partner) f_.fail(p, "second <PartnerStep> on beat " + std::to_string(b.beat) + " (expected at most one)");
+            f_.check_attributes(p, {"ParentMove", "Foot", "X", "Z", "Rot", "IK", "IKTarget", "MoveBeat"});
+            PlanStep ps;
+            ps.move_beat = p.Attribute("MoveBeat") ? f_.integer(p, "MoveBeat", 1, kMaxMoveBeats) : b.leader->move_beat;
+            read_step_body(f_, p, ps, false);
+            b.partner = std::move(ps);
+        });
+    }
+
+    void partner_alone(const XMLElement& e) {
+        f_.check_attributes(e, {"DanceBeat", "ParentMove", "MoveBeat", "Foot", "X", "Z", "Rot", "IK", "IKTarget", "Time"});
+        PlanBeat& b = start(e);
+        f_.for_each_child(e, {}, [](const XMLElement&) {});
+        PlanStep s;
+        s.move_beat = f_.integer(e, "MoveBeat", 1, kMaxMoveBeats);
+        read_step_body(f_, e, s, false);
+        b.partner = std::move(s);
+    }
+
+    void empty(const XMLElement& e) {
+        f_.check_attributes(e, {"DanceBeat", "Time"});
+        start(e);
+        f_.for_each_child(e, {}, [](const XMLElement&) {});
+    }
+
+private:
+    PlanBeat& start(const XMLElement& e) {
+        PlanBeat b;
+        b.line = e.GetLineNum();
+        b.beat = f_.integer(e, "DanceBeat", 1, kMaxBeat);
+        if (!plan_.beats.empty() && b.beat <= plan_.beats.back().beat)
+            f_.fail(e, "DanceBeat=\"" + std::to_string(b.beat) + "\" does not follow DanceBeat=\"" +
+                           std::to_string(plan_.beats.back().beat) + "\" (expected increasing beats, one element each)");
+        b.time = f_.opt_number(e, "Time");
+        if (b.time) {
+            if (*b.time < 0) f_.fail(e, "Time=\"" + format_number(*b.time) + "\" is negative (expected seconds >= 0)");
+            if (last_time_ && *b.time < *last_time_)
+                f_.fail(e, "Time=\"" + format_number(*b.time) + "\" is before the previous beat's " +
+                               format_number(*last_time_) + " (expected times that never go back)");
+            last_time_ = b.time;
+        }
+        plan_.beats.push_back(std::move(b));
+        return plan_.beats.back();
+    }
+
+    const XmlFile& f_;
+    DancePlan& plan_;
+    std::optional<double> last_time_;
+};
+
+} // namespace
+
+DancePlan load_plan(std::string_view bytes, const std::string& path) {
+    XmlFile f(bytes, path, "DancePlan");
+    const XMLElement& root = f.root();
+    f.check_attributes(root, {"Moves", "BeatsPerSecond", "Seed", "Song", "StillBeats"});
+    DancePlan plan;
+    plan.source = path;
+    plan.moves = f.integer(root, "Moves", 0, kMaxBeat);
+    plan.beats_per_second = f.number(root, "BeatsPerSecond");
+    if (plan.beats_per_second <= 0)
+        f.fail(root, "BeatsPerSecond=\"" + format_number(plan.beats_per_second) + "\" (expected a tempo > 0)");
+    if (const char* seed = root.Attribute("Seed")) {
+        unsigned long long v = 0;
+        std::string_view s(seed);
+        auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
+            f.fail(root, "Seed=\"" + std::string(s.substr(0, 40)) + "\" (expected an integer 0..18446744073709551615)");
+        plan.seed = v;
+    }
+    plan.song = f.text(root, "Song");
+    plan.still_beats = f.opt_integer(root, "StillBeats", 0, kMaxBeat);
+    size_t elements = 0;
+    for (const XMLElement* e = root.FirstChildElement(); e; e = e->NextSiblingElement()) ++elements;
+    plan.beats.reserve(elements);
+    PlanReader reader(f, plan);
+    f.for_each_child(root, {"LeaderStep", "PartnerStep", "EmptyBeat"}, [&](const XMLElement& e) {
+        std::string_view name = e.Name();
+        if (name == "LeaderStep") reader.leader(e);
+        else if (name == "PartnerStep") reader.partner_alone(e);
+        else reader.empty(e);
+    });
+    return plan;
+}
+
+// ---- writing --------------------------------------------------------------------------------
+
+namespace {
+
+void escaped(std::string& out, std::string_view s) {
+    for (char c : s) {
+        switch (c) {
+        case '&': out += "&amp;"; break;
+        case '<': out += "&lt;"; break;
+        case '>': out += "&gt;"; break;
+        case '"': out += "&quot;"; break;
+        default:
+            if (static_cast<unsigned char>(c) < 0x20) out += "&#" + std::to_string(int(c)) + ";";
+            else out += c;
+        }
+    }
+}
+
+void attr(std::string& out, const char* name, std::string_view value) {
+    out += ' ';
+    out += name;
+    out += "=\"";
+    escaped(out, value);
+    out += '"';
+}
+void attr(std::string& out, const char* name, double value) { attr(out, name, format_number(value)); }
+void attr_int(std::string& out, const char* name, long long value) { attr(out, name, std::to_string(value)); }
+
+void step_body(std::string& out, const PlanStep& s) {
+    attr(out, "ParentMove", s.move);
+    attr_int(out, "Foot", s.foot);
+    attr(out, "X", s.x);
+    attr(out, "Z", s.z);
+    attr(out, "Rot", s.rot);
+}
+
+void ik_target(std::string& out, const PlanStep& s) {
+    if (s.ik.target != "Opposite") attr(out, "IKTarget", s.ik.target);
+}
+
+void time(std::string& out, const PlanBeat& b) {
+    if (b.time) attr(out, "Time", *b.time);
+}
+
+} // namespace
+
+std::string save_plan(const DancePlan& plan) {
+    std::string out;
+    out.reserve(256 + plan.beats.size() * 220);
+    out += "<?xml version=\"1.0\" ?>\n<DancePlan";
+    attr_int(out, "Moves", plan.moves);
+    attr(out, "BeatsPerSecond", plan.beats_per_second);
+    if (plan.seed) attr(out, "Seed", std::to_string(*plan.seed));
+    if (plan.song) attr(out, "Song", *plan.song);
+    if (plan.still_beats) attr_int(out, "StillBeats", *plan.still_beats);
+    out += ">\n";
+    for (const PlanBeat& b : plan.beats) {
+        if (b.leader) {
+            const PlanStep& l = *b.leader;
+            out += "<LeaderStep";
+            attr_int(out, "DanceBeat", b.beat);
+            attr(out, "ParentMove", l.move);
+            attr_int(out, "MoveBeat", l.move_beat);
+            attr_int(out, "Foot", l.foot);
+            attr(out, "X", l.x);
+            attr(out, "Z", l.z);
+            attr(out, "Rot", l.rot);
+            if (l.ik.hand != IKHand::None) attr_int(out, "IK", int(l.ik.hand));
+            ik_target(out, l);
+            time(out, b);
+            if (!b.partner) {
+                out += " />\n";
+                continue;
+            }
+            out += ">\n<PartnerStep";
+            const PlanStep& p = *b.partner;
+            step_body(out, p);
+            attr_int(out, "IK", int(p.ik.hand));
+            ik_target(out, p);
+            if (p.move_beat != l.move_beat) attr_int(out, "MoveBeat", p.move_beat);
+            out += " />\n</LeaderStep>\n";
+        } else if (b.partner) {
+            const PlanStep& p = *b.partner;
+            out += "<PartnerStep";
+            attr_int(out, "DanceBeat", b.beat);
+            attr(out, "ParentMove", p.move);
+            attr_int(out, "MoveBeat", p.move_beat);
+            attr_int(out, "Foot", p.foot);
+            attr(out, "X", p.x);
+            attr(out, "Z", p.z);
+            attr(out, "Rot", p.rot);
+            attr_int(out, "IK", int(p.ik.hand));
+            ik_target(out, p);
+            time(out, b);
+            out += " />\n";
+        } else {
+            out += "<EmptyBeat";
+            attr_int(out, "DanceBeat", b.beat);
+            time(out, b);
+            out += " />\n";
+        }
+    }
+    out += "</DancePlan>\n";
+    return out;
+}
+
+} // namespace duet::danceplan

@@ -1,0 +1,190 @@
+// wrap_DancePlan.cpp: the duet.DancePlan class — saving, iterating, checking, summarizing,
+// regenerating.
+#include "check.h"
+#include "duet/files.h"
+#include "duet/luax.h"
+#include "generate.h"
+#include "plan_xml.h"
+#include "summary.h"
+#include "wrap_danceplan.h"
+
+namespace duet::danceplan {
+
+namespace {
+
+const std::shared_ptr<DancePlan>& self(lua_State* L) { return lua::check_object<DancePlan>(L, 1, kPlanClass); }
+
+void push_step(lua_State* L, const PlanStep& s) {
+    lua_createtable(L, 0, 8);
+    lua::set_field(L, "move", s.move);
+    lua::set_field(L, "move_beat", s.move_beat);
+    lua::set_field(L, "foot", s.foot);
+    lua::set_field(L, "x", s.x);
+    lua::set_field(L, "z", s.z);
+    lua::set_field(L, "rot", s.rot);
+    lua::set_field(L, "ik", ik_hand_name(s.ik.hand));
+    lua::set_field(L, "ik_target", s.ik.target);
+}
+
+// {beat, time, leader = {...} or nil, partner = {...} or nil}
+void push_beat(lua_State* L, const DancePlan& plan, const PlanBeat& b) {
+    lua_createtable(L, 0, 4);
+    lua::set_field(L, "beat", b.beat);
+    lua::set_field(L, "time", plan.time_of(b));
+    if (b.leader) {
+        push_step(L, *b.leader);
+        lua_setfield(L, -2, "leader");
+    }
+    if (b.partner) {
+        push_step(L, *b.partner);
+        lua_setfield(L, -2, "partner");
+    }
+}
+
+// plan:save(path): writes the plan file atomically.
+int plan_save(lua_State* L) {
+    return lua::guard(L, [&] {
+        const DancePlan& p = *self(L);
+        write_file_atomic(lua::check_string(L, 2), save_plan(p));
+        return 0;
+    });
+}
+
+// plan:xml(): the plan file's bytes, as plan:save would write them.
+int plan_xml(lua_State* L) {
+    return lua::guard(L, [&] {
+        std::string s = save_plan(*self(L));
+        lua_pushlstring(L, s.data(), s.size());
+        return 1;
+    });
+}
+
+int beats_next(lua_State* L) {
+    return lua::guard(L, [&] {
+        const auto& plan = lua::check_object<DancePlan>(L, lua_upvalueindex(1), kPlanClass);
+        lua_Integer i = lua_tointeger(L, lua_upvalueindex(2));
+        if (i < 0 || size_t(i) >= plan->beats.size()) return 0;
+        lua_pushinteger(L, i + 1);
+        lua_replace(L, lua_upvalueindex(2));
+        push_beat(L, *plan, plan->beats[size_t(i)]);
+        return 1;
+    });
+}
+
+// for beat in plan:beats() do ... end
+int plan_beats(lua_State* L) {
+    return lua::guard(L, [&] {
+        self(L);
+        lua_pushvalue(L, 1);
+        lua_pushinteger(L, 0);
+        lua_pushcclosure(L, beats_next, 2);
+        return 1;
+    });
+}
+
+// plan:beat(i): the i-th entry (1-based), or nil.
+int plan_beat(lua_State* L) {
+    return lua::guard(L, [&] {
+        const DancePlan& p = *self(L);
+        long long i = lua::check_integer(L, 2);
+        if (i < 1 || size_t(i) > p.beats.size()) return 0;
+        push_beat(L, p, p.beats[size_t(i - 1)]);
+        return 1;
+    });
+}
+
+int plan_len(lua_State* L) {
+    return lua::guard(L, [&] {
+        lua_pushinteger(L, lua_Integer(self(L)->beats.size()));
+        return 1;
+    });
+}
+
+// plan:check(rules, moves): every place the plan leaves them, as {severity, message} tables.
+int plan_check(lua_State* L) {
+    return lua::guard(L, [&] {
+        const DancePlan& p = *self(L);
+        const auto& rules = lua::check_object<Rules>(L, 2, kRulesClass);
+        const auto& moves = lua::check_object<MoveSet>(L, 3, kMovesClass);
+        push_problems(L, check_plan(p, *rules, *moves));
+        return 1;
+    });
+}
+
+void push_uses(lua_State* L, const std::vector<MoveUse>& uses) {
+    lua_createtable(L, 0, int(uses.size()));
+    for (const MoveUse& u : uses) lua::set_field(L, u.move.c_str(), u.count);
+}
+
+// plan:summary(): {moves, beats, still_beats, song_beats, duration, seed, song,
+// leader_moves = {Mambo = 3, ...}, partner_moves = {...}, warnings = {...}}
+int plan_summary(lua_State* L) {
+    return lua::guard(L, [&] {
+        PlanSummary s = summarize(*self(L));
+        lua_createtable(L, 0, 10);
+        lua::set_field(L, "moves", s.moves);
+        lua::set_field(L, "beats", s.beats);
+        lua::set_field(L, "still_beats", s.still_beats);
+        lua::set_field(L, "song_beats", s.song_beats);
+        lua::set_field(L, "duration", s.duration);
+        if (s.seed) lua::set_field(L, "seed", (long long)*s.seed);
+        if (s.song) lua::set_field(L, "song", *s.song);
+        push_uses(L, s.leader_moves);
+        lua_setfield(L, -2, "leader_moves");
+        push_uses(L, s.partner_moves);
+        lua_setfield(L, -2, "partner_moves");
+        lua_createtable(L, int(s.warnings.size()), 0);
+        for (size_t i = 0; i < s.warnings.size(); ++i) {
+            lua_pushlstring(L, s.warnings[i].data(), s.warnings[i].size());
+            lua_rawseti(L, -2, lua_Integer(i + 1));
+        }
+        lua_setfield(L, -2, "warnings");
+        return 1;
+    });
+}
+
+// plan:regenerate_from(beat, {song, rules, moves, seed, ...}): a new plan keeping the moves
+// before `beat` (1-based song beat; moved back to the start of the move holding it).
+int plan_regenerate_from(lua_State* L) {
+    return lua::guard(L, [&] {
+        std::shared_ptr<DancePlan> old = self(L);
+        long long beat = lua::check_integer(L, 2);
+        if (beat < 1) lua::arg_error(L, 2, "beat >= 1 expected");
+        lua::Options o(L, 3, "plan:regenerate_from", {"song", "rules", "moves", "seed", "first", "combination_chance", "parts"});
+        GenerateInput in = read_generate_input(L, o);
+        int at = beat > kMaxSongBeats ? kMaxSongBeats : int(beat);
+        push_plan(L, std::make_shared<DancePlan>(regenerate_from(*old, at, *in.song, *in.rules, *in.moves, in.options)));
+        return 1;
+    });
+}
+
+int plan_tostring(lua_State* L) {
+    return lua::guard(L, [&] {
+        const DancePlan& p = *self(L);
+        std::string s = "duet.DancePlan: " + std::to_string(p.beats.size()) + " beats, " + std::to_string(p.moves) + " moves";
+        if (p.seed) s += ", seed " + std::to_string(*p.seed);
+        if (!p.source.empty()) s += " (" + p.source + ")";
+        lua_pushlstring(L, s.data(), s.size());
+        return 1;
+    });
+}
+
+const luaL_Reg kMethods[] = {
+    {"save", plan_save},       {"xml", plan_xml},         {"beats", plan_beats},
+    {"beat", plan_beat},       {"check", plan_check},     {"summary", plan_summary},
+    {"regenerate_from", plan_regenerate_from},           {nullptr, nullptr},
+};
+
+} // namespace
+
+void define_plan_class(lua_State* L) {
+    lua::define_class<DancePlan>(L, kPlanClass, kMethods);
+    luaL_getmetatable(L, kPlanClass);
+    lua_pushcfunction(L, plan_tostring);
+    lua_setfield(L, -2, "__tostring");
+    lua_pushcfunction(L, plan_len);
+    lua_setfield(L, -2, "__len");
+    lua_pop(L, 1);
+}
+
+} // namespace duet::danceplan

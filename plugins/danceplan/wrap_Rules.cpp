@@ -1,0 +1,82 @@
+// wrap_Rules.cpp: the duet.Rules class (a loaded rules file).
+#include "duet/luax.h"
+#include "wrap_danceplan.h"
+
+namespace duet::danceplan {
+
+namespace {
+
+const Rules& self(lua_State* L) { return *lua::check_object<Rules>(L, 1, kRulesClass); }
+
+void push_names(lua_State* L, const std::vector<std::string>& names) {
+    lua_createtable(L, int(names.size()), 0);
+    for (size_t i = 0; i < names.size(); ++i) {
+        lua_pushlstring(L, names[i].data(), names[i].size());
+        lua_rawseti(L, -2, lua_Integer(i + 1));
+    }
+}
+
+// rules:moves(): the move graph's move names, in file order.
+int rules_moves(lua_State* L) {
+    return lua::guard(L, [&] {
+        push_names(L, self(L).names());
+        return 1;
+    });
+}
+
+// rules:categories(): the category (time group) names, in file order.
+int rules_categories(lua_State* L) {
+    return lua::guard(L, [&] {
+        push_names(L, self(L).category_names());
+        return 1;
+    });
+}
+
+// rules:edges(move) / rules:matches(move): the names an <Edge> / <Match> of a move gives.
+int names_of(lua_State* L, bool edges) {
+    return lua::guard(L, [&] {
+        const Rules& r = self(L);
+        std::string type = lua::check_string(L, 2);
+        const GraphMove* m = r.find(type);
+        if (!m) lua::arg_error(L, 2, type + ": no such move" + did_you_mean(type, r.names()));
+        std::vector<std::string> names;
+        for (const NameRef& n : edges ? m->edges : m->matches) names.push_back(n.name);
+        push_names(L, names);
+        return 1;
+    });
+}
+int rules_edges(lua_State* L) { return names_of(L, true); }
+int rules_matches(lua_State* L) { return names_of(L, false); }
+
+int rules_path(lua_State* L) {
+    return lua::guard(L, [&] {
+        lua_pushstring(L, self(L).path.c_str());
+        return 1;
+    });
+}
+
+int rules_tostring(lua_State* L) {
+    return lua::guard(L, [&] {
+        const Rules& r = self(L);
+        lua_pushfstring(L, "duet.Rules: %s (%d moves, %d categories)", r.path.c_str(), int(r.graph.size()),
+                        int(r.categories.size()));
+        return 1;
+    });
+}
+
+const luaL_Reg kMethods[] = {
+    {"moves", rules_moves}, {"categories", rules_categories}, {"edges", rules_edges},
+    {"matches", rules_matches}, {"path", rules_path}, {nullptr, nullptr},
+};
+
+} // namespace
+
+void define_rules_class(lua_State* L) {
+    lua::define_class<Rules>(L, kRulesClass, kMethods);
+    luaL_getmetatable(L, kRulesClass);
+    lua_pushcfunction(L, rules_tostring);
+    lua_setfield(L, -2, "__tostring");
+    lua_pop(L, 1);
+}
+
+} // namespace duet::danceplan

@@ -1,0 +1,240 @@
+// wrap_Song.cpp: the Lua class duet.Song and midi.load.
+//
+// Beats are numbered from 1 in Lua: song:time_at_beat(1) is the first beat's time, and
+// section.beat, song:beat_at(t) count the same way. Fields (song.duration, song.bpm, ...)
+// are read through an __index function that falls back to the methods table.
+#include "wrap_midi.h"
+
+#include "song_builder.h"
+
+#include "duet/luax.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+
+#ifdef DUET_HAVE_AUDIO
+#include "audio_song.h"
+#endif
+
+namespace duet::midi {
+
+namespace {
+
+using lua::guard;
+constexpr const char* kSong = "duet.Song";
+
+const Song& self(lua_State* L) { return *lua::check_object<Song>(L, 1, kSong); }
+
+int song_tempo_map(lua_State* L) {
+    return guard(L, [&] {
+        const Song& s = self(L);
+        lua_createtable(L, int(s.tempo_map.size()), 0);
+        for (size_t i = 0; i < s.tempo_map.size(); ++i) {
+            const TempoChange& t = s.tempo_map[i];
+            lua_createtable(L, 0, 4);
+            lua::set_field(L, "tick", t.tick);
+            lua::set_field(L, "time", t.time);
+            lua::set_field(L, "bpm", t.bpm);
+            lua::set_field(L, "us_per_quarter", t.us_per_quarter);
+            lua_rawseti(L, -2, lua_Integer(i + 1));
+        }
+        return 1;
+    });
+}
+
+int song_meters(lua_State* L) {
+    return guard(L, [&] {
+        const Song& s = self(L);
+        lua_createtable(L, int(s.meters.size()), 0);
+        for (size_t i = 0; i < s.meters.size(); ++i) {
+            const Meter& m = s.meters[i];
+            lua_createtable(L, 0, 4);
+            lua::set_field(L, "tick", m.tick);
+            lua::set_field(L, "time", m.time);
+            lua::set_field(L, "numerator", m.numerator);
+            lua::set_field(L, "denominator", m.denominator);
+            lua_rawseti(L, -2, lua_Integer(i + 1));
+        }
+        return 1;
+    });
+}
+
+int song_beats(lua_State* L) {
+    return guard(L, [&] {
+        const Song& s = self(L);
+        lua_createtable(L, int(s.beats.size()), 0);
+        for (size_t i = 0; i < s.beats.size(); ++i) {
+            const Beat& b = s.beats[i];
+            lua_createtable(L, 0, 4);
+            lua::set_field(L, "time", b.time);
+            lua::set_field(L, "tick", b.tick);
+            lua::set_field(L, "bar", b.bar);
+            lua::set_field(L, "beat", b.beat);
+            lua_rawseti(L, -2, lua_Integer(i + 1));
+        }
+        return 1;
+    });
+}
+
+int song_bars(lua_State* L) {
+    return guard(L, [&] {
+        const Song& s = self(L);
+        lua_createtable(L, int(s.bars.size()), 0);
+        for (size_t i = 0; i < s.bars.size(); ++i) {
+            const Bar& b = s.bars[i];
+            lua_createtable(L, 0, 3);
+            lua::set_field(L, "time", b.time);
+            lua::set_field(L, "number", b.number);
+            lua::set_field(L, "beats", b.beats);
+            lua_rawseti(L, -2, lua_Integer(i + 1));
+        }
+        return 1;
+    });
+}
+
+int song_sections(lua_State* L) {
+    return guard(L, [&] {
+        const Song& s = self(L);
+        lua_createtable(L, int(s.sections.size()), 0);
+        for (size_t i = 0; i < s.sections.size(); ++i) {
+            const Section& sec = s.sections[i];
+            lua_createtable(L, 0, 3);
+            lua::set_field(L, "name", sec.name);
+            lua::set_field(L, "time", sec.time);
+            lua::set_field(L, "beat", sec.beat + 1);
+            lua_rawseti(L, -2, lua_Integer(i + 1));
+        }
+        return 1;
+    });
+}
+
+int song_warnings(lua_State* L) {
+    return guard(L, [&] {
+        const Song& s = self(L);
+        lua_createtable(L, int(s.warnings.size()), 0);
+        for (size_t i = 0; i < s.warnings.size(); ++i) {
+            lua_pushlstring(L, s.warnings[i].data(), s.warnings[i].size());
+            lua_rawseti(L, -2, lua_Integer(i + 1));
+        }
+        return 1;
+    });
+}
+
+int song_time_at_beat(lua_State* L) {
+    return guard(L, [&] {
+        const Song& s = self(L);
+        lua_pushnumber(L, s.time_at_beat(lua::check_number(L, 2) - 1));
+        return 1;
+    });
+}
+
+int song_beat_at(lua_State* L) {
+    return guard(L, [&] {
+        const Song& s = self(L);
+        lua_pushnumber(L, s.beat_at(lua::check_number(L, 2)) + 1);
+        return 1;
+    });
+}
+
+// Fields first, then the methods table (upvalue 1).
+int song_index(lua_State* L) {
+    return guard(L, [&] {
+        const Song& s = self(L);
+        const char* key = lua_tostring(L, 2);
+        if (lua_type(L, 2) == LUA_TSTRING) {
+            if (!std::strcmp(key, "duration")) return lua_pushnumber(L, s.duration), 1;
+            if (!std::strcmp(key, "bpm")) return lua_pushnumber(L, s.bpm()), 1;
+            if (!std::strcmp(key, "format")) return lua_pushinteger(L, s.format), 1;
+            if (!std::strcmp(key, "ppq")) return lua_pushinteger(L, s.ppq), 1;
+            if (!std::strcmp(key, "tracks")) return lua_pushinteger(L, s.tracks), 1;
+            if (!std::strcmp(key, "path")) return lua_pushlstring(L, s.path.data(), s.path.size()), 1;
+            if (!std::strcmp(key, "source")) return lua_pushlstring(L, s.source.data(), s.source.size()), 1;
+            if (!std::strcmp(key, "smpte_fps")) return lua_pushnumber(L, s.smpte_fps), 1;
+            if (!std::strcmp(key, "beat_count")) return lua_pushinteger(L, lua_Integer(s.beats.size())), 1;
+            if (!std::strcmp(key, "downbeats_known")) return lua_pushboolean(L, s.downbeats_known), 1;
+        }
+        lua_pushvalue(L, 2);
+        lua_rawget(L, lua_upvalueindex(1));
+        return 1;
+    });
+}
+
+int song_tostring(lua_State* L) {
+    return guard(L, [&] {
+        const Song& s = self(L);
+        const Meter m = s.meters.empty() ? Meter{} : s.meters.front();
+        lua_pushfstring(L, "duet.Song: %s, %d beats, %f bpm, %d/%d, %f s", s.path.empty() ? "(in memory)" : s.path.c_str(),
+                        int(s.beats.size()), s.bpm(), m.numerator, m.denominator, s.duration);
+        return 1;
+    });
+}
+
+const luaL_Reg kMethods[] = {
+    {"tempo_map", song_tempo_map}, {"meters", song_meters},         {"beats", song_beats},
+    {"bars", song_bars},           {"sections", song_sections},     {"warnings", song_warnings},
+    {"time_at_beat", song_time_at_beat}, {"beat_at", song_beat_at}, {nullptr, nullptr},
+};
+
+bool is_audio_path(const std::string& path) {
+    auto dot = path.rfind('.');
+    if (dot == std::string::npos) return false;
+    std::string ext = path.substr(dot + 1);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext == "wav" || ext == "flac" || ext == "ogg" || ext == "mp3";
+}
+
+} // namespace
+
+void define_song_class(lua_State* L) {
+    lua::define_class<Song>(L, kSong, kMethods);
+    luaL_getmetatable(L, kSong);
+    lua_getfield(L, -1, "__index");
+    lua_pushcclosure(L, song_index, 1);
+    lua_setfield(L, -2, "__index");
+    lua_pushcfunction(L, song_tostring);
+    lua_setfield(L, -2, "__tostring");
+    lua_pop(L, 1);
+}
+
+void push_song(lua_State* L, std::shared_ptr<Song> song) { lua::push_object(L, kSong, std::move(song)); }
+
+// midi.load(path [, {beat = "quarter"}]); audio files take the beat tracker's options instead.
+int midi_load(lua_State* L) {
+    return guard(L, [&] {
+        std::string path = lua::check_string(L, 1);
+        const bool has_options = !lua_isnoneornil(L, 2);
+        if (is_audio_path(path)) {
+#ifdef DUET_HAVE_AUDIO
+            AudioOptions audio;
+            if (has_options) {
+                lua::Options o(L, 2, "midi.load", {"min_bpm", "max_bpm", "beats_per_bar", "follow_tempo"});
+                audio.min_bpm = o.number("min_bpm", audio.min_bpm);
+                audio.max_bpm = o.number("max_bpm", audio.max_bpm);
+                audio.beats_per_bar = int(o.integer("beats_per_bar", audio.beats_per_bar));
+                audio.follow_tempo = o.boolean("follow_tempo", audio.follow_tempo);
+            }
+            push_song(L, std::make_shared<Song>(load_audio_song(path, audio)));
+            return 1;
+#else
+            throw Error(path + ": audio files need the audio beat tracker, which this build of the midi plug-in lacks");
+#endif
+        }
+        SongOptions options;
+        if (has_options) {
+            lua::Options o(L, 2, "midi.load", {"beat"});
+            if (o.has("beat")) {
+                std::string name = o.string("beat", "quarter");
+                try {
+                    options.beat = beat_unit(name);
+                } catch (const Error& e) {
+                    throw lua::ArgError(std::string("midi.load: option 'beat': ") + e.what());
+                }
+            }
+        }
+        push_song(L, std::make_shared<Song>(load_song(path, options)));
+        return 1;
+    });
+}
+
+} // namespace duet::midi

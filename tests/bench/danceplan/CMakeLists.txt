@@ -1,0 +1,2 @@
+# bench_danceplan: generating (and saving) the plan for a 60-minute song. Goal: <= 5 ms.
+duet_add_benchmark(bench_danceplan SOURCES bench_danceplan.cpp LIBS duet_danceplan_core)

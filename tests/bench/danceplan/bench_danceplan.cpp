@@ -1,0 +1,71 @@
+// bench_danceplan: the plan for a 60-minute song (180 bpm, 10800 beats) from the project's
+// salsa rules and moves. Goal: generation in 5 ms or less. Run from the source folder:
+//   build/tests/bench/bench_danceplan
+#include <benchmark/benchmark.h>
+
+#include "duet/files.h"
+#include "generate.h"
+#include "plan_xml.h"
+#include "steady_song.h"
+
+namespace {
+
+using namespace duet;
+using namespace duet::danceplan;
+
+struct Salsa {
+    Rules rules = load_rules(read_file("media/salsa/rules.xml"), "media/salsa/rules.xml");
+    MoveSet moves = load_moves(read_file("media/salsa/moves.xml"), "media/salsa/moves.xml");
+    Song song = steady_song(180, 180 * 60);
+};
+
+const Salsa& salsa() {
+    static const Salsa s;
+    return s;
+}
+
+GenerateOptions options(uint64_t seed) {
+    GenerateOptions o;
+    o.seed = seed;
+    o.combination_chance = 0.4;
+    o.parts = {{"Intro", 0.1}, {"Beginning", 0.3}, {"Middle", 0.85}};
+    return o;
+}
+
+void BM_generate_60min(benchmark::State& state) {
+    const Salsa& s = salsa();
+    uint64_t seed = 0;
+    for (auto _ : state) {
+        DancePlan p = generate(s.song, s.rules, s.moves, options(seed++));
+        benchmark::DoNotOptimize(p.beats.data());
+    }
+    state.counters["beats"] = double(s.song.beats.size());
+}
+BENCHMARK(BM_generate_60min)->Unit(benchmark::kMillisecond);
+
+void BM_generate_and_save_60min(benchmark::State& state) {
+    const Salsa& s = salsa();
+    uint64_t seed = 0;
+    size_t bytes = 0;
+    for (auto _ : state) {
+        std::string xml = save_plan(generate(s.song, s.rules, s.moves, options(seed++)));
+        bytes = xml.size();
+        benchmark::DoNotOptimize(xml.data());
+    }
+    state.counters["file_bytes"] = double(bytes);
+}
+BENCHMARK(BM_generate_and_save_60min)->Unit(benchmark::kMillisecond);
+
+void BM_load_60min_plan(benchmark::State& state) {
+    const Salsa& s = salsa();
+    std::string xml = save_plan(generate(s.song, s.rules, s.moves, options(1)));
+    for (auto _ : state) {
+        DancePlan p = load_plan(xml, "plan.xml");
+        benchmark::DoNotOptimize(p.beats.data());
+    }
+}
+BENCHMARK(BM_load_60min_plan)->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,112 @@
+// The danceplan file: every plan round-trips, extension attributes, format errors.
+#include "danceplan_test.h"
+#include "generate.h"
+#include "plan_xml.h"
+#include "steady_song.h"
+#include "duet/random.h"
+
+using namespace duet;
+using namespace duet::danceplan;
+
+namespace {
+
+// A plan with every kind of value the format has to carry, drawn from `rng`.
+DancePlan random_plan(Random& rng) {
+    DancePlan p;
+    p.moves = int(rng.below(100));
+    p.beats_per_second = 0.5 + rng.uniform() * 3;
+    if (rng.below(2)) p.seed = (uint64_t(rng.next()) << 32) | rng.next();
+    if (rng.below(2)) p.song = "songs/a \"b\" & <c>\n.mid";
+    if (rng.below(2)) p.still_beats = int(rng.below(9));
+    int beat = 0;
+    double time = 0;
+    const char* names[] = {"Mambo", "Mambo_P", "Ünïcode move", "a&b", "x<y>"};
+    auto step = [&] {
+        PlanStep s;
+        s.move = names[rng.below(5)];
+        s.move_beat = 1 + int(rng.below(8));
+        s.foot = int(rng.below(3));
+        s.x = (rng.uniform() - 0.5) * 100;
+        s.z = double(int(rng.below(41)) - 20);
+        s.rot = rng.below(2) ? -179.0 : rng.uniform() * 360 - 180;
+        s.ik.hand = IKHand(rng.below(4));
+        if (rng.below(4) == 0) s.ik.target = "Hip";
+        return s;
+    };
+    int n = int(rng.below(40));
+    for (int i = 0; i < n; ++i) {
+        PlanBeat b;
+        beat += 1 + int(rng.below(2));
+        b.beat = beat;
+        if (rng.below(3)) b.time = (time += rng.uniform());
+        unsigned kind = rng.below(4);
+        if (kind != 3) b.leader = step();
+        if (kind == 1 || kind == 2) b.partner = step();
+        p.beats.push_back(b);
+    }
+    return p;
+}
+
+} // namespace
+
+TEST_CASE("load(save(p)) == p and save(load(save(p))) == save(p) for random plans") {
+    Random rng(99);
+    for (int i = 0; i < 500; ++i) {
+        DancePlan p = random_plan(rng);
+        std::string bytes = save_plan(p);
+        DancePlan back = load_plan(bytes, "random.xml");
+        REQUIRE(back == p);
+        REQUIRE(save_plan(back) == bytes);
+    }
+}
+
+TEST_CASE("a generated plan round-trips and carries its extension attributes") {
+    Rules r = dptest::rules_file(dptest::source_file("media/salsa/rules.xml"));
+    MoveSet m = dptest::moves_file(dptest::source_file("media/salsa/moves.xml"));
+    Song song = steady_song(180, 300);
+    song.path = "songs/x.mid";
+    GenerateOptions o;
+    o.seed = 7;
+    DancePlan p = generate(song, r, m, o);
+    std::string bytes = save_plan(p);
+    CHECK(bytes.find("<DancePlan Moves=\"" + std::to_string(p.moves) + "\" BeatsPerSecond=\"3\" Seed=\"7\" Song=\"songs/x.mid\" StillBeats=\"") != std::string::npos);
+    CHECK(bytes.find("<LeaderStep DanceBeat=\"2\" ParentMove=\"Mambo\" MoveBeat=\"2\" Foot=\"1\" X=\"-20\" Z=\"20\" Rot=\"0\" Time=\"0.333333\">") != std::string::npos);
+    DancePlan back = load_plan(bytes, "p.xml");
+    CHECK(back == p);
+    CHECK(save_plan(back) == bytes);
+}
+
+TEST_CASE("partner-only and empty beats use the extension elements") {
+    DancePlan p;
+    PlanBeat a;
+    a.beat = 1;
+    a.partner = PlanStep{"Mambo_P", 3, 1, -20, 20, 0, {IKHand::Both, "Opposite"}};
+    PlanBeat b;
+    b.beat = 2;
+    b.time = 1.5;
+    p.beats = {a, b};
+    std::string bytes = save_plan(p);
+    CHECK(bytes.find("<PartnerStep DanceBeat=\"1\" ParentMove=\"Mambo_P\" MoveBeat=\"3\" Foot=\"1\" X=\"-20\" Z=\"20\" Rot=\"0\" IK=\"1\" />") != std::string::npos);
+    CHECK(bytes.find("<EmptyBeat DanceBeat=\"2\" Time=\"1.5\" />") != std::string::npos);
+    CHECK(load_plan(bytes, "x") == p);
+}
+
+TEST_CASE("plan format errors name the file, line and element") {
+    auto message = [](const std::string& xml) {
+        try {
+            load_plan(xml, "p.xml");
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("(no error)");
+    };
+    CHECK(message("<DancePlan Moves=\"1\" BeatsPerSecond=\"0\">\n</DancePlan>") ==
+          "p.xml:1: <DancePlan>: BeatsPerSecond=\"0\" (expected a tempo > 0)");
+    CHECK(message("<DancePlan Moves=\"1\" BeatsPerSecond=\"1\">\n<LeaderStep DanceBeat=\"1\" ParentMove=\"M\" MoveBeat=\"1\" Foot=\"0\" X=\"1e999\" Z=\"0\" Rot=\"0\" />\n</DancePlan>") ==
+          "p.xml:2: <LeaderStep>: X=\"1e999\" is not a number (expected a finite decimal number)");
+    CHECK(message("<DancePlan Moves=\"1\" BeatsPerSecond=\"1\">\n<LeaderStep DanceBeat=\"1\" ParentMove=\"M\" MoveBeat=\"1\" Foot=\"0\" X=\"1\" Z=\"0\" Rot=\"0\" Time=\"2\" />\n"
+                  "<EmptyBeat DanceBeat=\"2\" Time=\"1\" />\n</DancePlan>") ==
+          "p.xml:3: <EmptyBeat>: Time=\"1\" is before the previous beat's 2 (expected times that never go back)");
+    CHECK(message("") == "p.xml: malformed XML (XML_ERROR_EMPTY_DOCUMENT)");
+    CHECK(message(std::string(kMaxXmlBytes + 1, ' ')).find("file too large") != std::string::npos);
+}
