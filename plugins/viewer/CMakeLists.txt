@@ -1,1 +1,14 @@
-duet_add_plugin(viewer SOURCES plugin.cpp)
+# The viewer plug-in: window (GLFW + Dear ImGui), headless frames and video (EGL or a hidden
+# GLFW window, ffmpeg), the song's audio (FluidSynth) and the danceplan chart (SVG, PNG).
+pkg_check_modules(VIEWER_DEPS REQUIRED IMPORTED_TARGET glfw3 opengl egl libpng fluidsynth)
+# Debian's libimgui-dev: a static, position-independent libimgui.a holding the core and the
+# backends (imgui_impl_glfw, imgui_impl_opengl3); its imgui.pc requires stb (libstb-dev).
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+add_library(duet_viewer_core STATIC
+  audio.cpp camera.cpp chart.cpp context.cpp couple.cpp encoder.cpp font.cpp footprints.cpp
+  image.cpp mannequin.cpp drawing.cpp render.cpp renderer.cpp scene.cpp window.cpp panel.cpp)
+target_link_libraries(duet_viewer_core PUBLIC libduet PkgConfig::VIEWER_DEPS PkgConfig::IMGUI)
+target_include_directories(duet_viewer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+duet_add_plugin(viewer SOURCES plugin.cpp wrap_viewer.cpp LIBS duet_viewer_core)

@@ -1,17 +1,13 @@
-// The viewer plug-in's entry. Until the viewer lands it only reports itself, so the registry
-// is exercised end to end.
-#include <duet/luax.h>
+// The viewer plug-in: entry point and registration only.
 #include <duet/plugin.h>
 
-namespace {
+#include <lua.hpp>
 
-int open_viewer(lua_State* L) {
-    lua_newtable(L);
-    duet::lua::set_field(L, "id", "duet.viewer");
-    return 1;
+namespace duet::viewer {
+int open_module(lua_State* L);  // wrap_viewer.cpp
 }
 
-} // namespace
+static int open_viewer(lua_State* L) { return duet::viewer::open_module(L); }
 
-DUET_PLUGIN("duet.viewer", "0.1.0", "Watch the duet: window, PNG frames, footprint chart, video", "viewer", nullptr,
-            nullptr, nullptr, open_viewer);
+DUET_PLUGIN("duet.viewer", "0.2.0", "Watch the duet: window, PNG frames, video with its music, footprint chart", "viewer",
+            nullptr, nullptr, nullptr, open_viewer);

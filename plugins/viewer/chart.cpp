@@ -1,0 +1,172 @@
+// chart.cpp: laying out the chart's panels.
+#include "chart.h"
+
+#include "duet/error.h"
+#include "duet/files.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace duet::viewer {
+
+namespace {
+
+constexpr Rgba kLeader{41, 97, 235, 255};
+constexpr Rgba kPartner{235, 61, 51, 255};
+constexpr Rgba kInk{40, 40, 48, 255};
+constexpr Rgba kFaint{120, 120, 130, 255};
+
+Rgba of(Dancer d, uint8_t alpha = 255) {
+    Rgba c = d == Dancer::Leader ? kLeader : kPartner;
+    c.a = alpha;
+    return c;
+}
+
+// One panel: the beats of one leader move (and whatever the partner does meanwhile).
+struct Group {
+    int first = 0, last = 0;  // DanceBeats
+    std::string leader, partner;
+    std::vector<const Footprint*> steps;
+    std::vector<Footprint> stance;  // where each dancer's feet were when the move began
+};
+
+std::vector<Group> group_beats(const DancePlan& plan, const Footprints& prints) {
+    std::vector<Group> groups;
+    for (const PlanBeat& b : plan.beats) {
+        bool starts = groups.empty();
+        if (b.leader && !groups.empty())
+            starts = b.leader->move_beat == 1 || b.leader->move != groups.back().leader;
+        if (starts) {
+            groups.push_back({});
+            groups.back().first = b.beat;
+            if (b.leader) groups.back().leader = b.leader->move;
+        }
+        Group& g = groups.back();
+        g.last = b.beat;
+        if (b.partner && g.partner.find(b.partner->move) == std::string::npos)
+            g.partner += (g.partner.empty() ? "" : ", ") + b.partner->move;
+    }
+    // The feet of each dancer at the start of each group, walking the footprints in order.
+    std::map<std::pair<int, int>, Footprint> feet;
+    for (const Footprint& p : prints.stance) feet[{int(p.dancer), int(p.foot)}] = p;
+    size_t k = 0;
+    for (Group& g : groups) {
+        for (const auto& [key, p] : feet) g.stance.push_back(p);
+        while (k < prints.steps.size() && prints.steps[k].beat <= g.last) {
+            const Footprint& p = prints.steps[k++];
+            if (p.beat >= g.first) g.steps.push_back(&p);
+            feet[{int(p.dancer), int(p.foot)}] = p;
+        }
+    }
+    return groups;
+}
+
+// The outline of a foot 26 cm long, toe wider than heel, in floor coordinates (x, z).
+std::vector<glm::vec2> foot_outline(const Footprint& p) {
+    std::vector<glm::vec2> out;
+    double c = std::cos(p.yaw), s = std::sin(p.yaw);
+    for (int i = 0; i < 20; ++i) {
+        double a = 2 * M_PI * i / 20;
+        double u = 13.0 * std::cos(a), v = (4.2 + 1.4 * std::cos(a)) * std::sin(a);
+        out.push_back({float(p.x + u * c + v * s), float(p.z - u * s + v * c)});
+    }
+    return out;
+}
+
+} // namespace
+
+Drawing chart_drawing(const DancePlan& plan, const Footprints& prints, const ChartOptions& o) {
+    std::vector<Group> groups = group_beats(plan, prints);
+    // One scale for every panel, so step sizes compare across the chart.
+    double extent = 180;  // cm shown across a panel at least
+    for (const Group& g : groups) {
+        double x0 = 1e9, x1 = -1e9, z0 = 1e9, z1 = -1e9;
+        auto grow = [&](const Footprint& p) { x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), z0 = std::min(z0, p.z), z1 = std::max(z1, p.z); };
+        for (const auto& p : g.stance) grow(p);
+        for (const auto* p : g.steps) grow(*p);
+        extent = std::max({extent, x1 - x0 + 50, z1 - z0 + 50});
+    }
+    const int header = 64, title_h = 30;
+    int columns = std::max(1, std::min(o.columns, int(groups.size())));
+    int rows = int((groups.size() + size_t(columns) - 1) / size_t(columns));
+    Drawing d;
+    d.width = std::max(columns * o.panel, 600);  // room for the title and the legend
+    d.height = title_h + std::max(1, rows) * (o.panel + header);
+    double scale = (o.panel - 20) / extent;
+
+    int steps = int(prints.steps.size());
+    char title[200];
+    std::snprintf(title, sizeof title, "danceplan: %d moves, %d beats, %d steps, %.0f bpm", plan.moves, plan.song_beats(), steps,
+                  plan.beats_per_second * 60);
+    d.text({10, 20}, title, kInk, 13, false, "title");
+    float lx = float(d.width) - 170;
+    d.polygon({{lx, 9}, {lx + 12, 9}, {lx + 12, 21}, {lx, 21}}, kLeader);
+    d.text({lx + 16, 20}, "leader", kInk);
+    d.polygon({{lx + 80, 9}, {lx + 92, 9}, {lx + 92, 21}, {lx + 80, 21}}, kPartner);
+    d.text({lx + 96, 20}, "partner", kInk);
+
+    for (size_t gi = 0; gi < groups.size(); ++gi) {
+        const Group& g = groups[gi];
+        float px = float(int(gi) % columns * o.panel), py = float(title_h + int(gi) / columns * (o.panel + header));
+        // Centre on what the panel shows.
+        double cx = 0, cz = 0;
+        int n = 0;
+        for (const auto& p : g.stance) cx += p.x, cz += p.z, ++n;
+        for (const auto* p : g.steps) cx += p->x, cz += p->z, ++n;
+        cx /= std::max(1, n);
+        cz /= std::max(1, n);
+        auto map = [&](glm::vec2 w) {
+            return glm::vec2(px + o.panel * 0.5f + float((w.x - cx) * scale), py + header + o.panel * 0.5f + float((w.y - cz) * scale));
+        };
+        d.polygon({{px + 2, py + 2}, {px + o.panel - 2, py + 2}, {px + o.panel - 2, py + header + o.panel - 2}, {px + 2, py + header + o.panel - 2}},
+                  {248, 248, 250, 255}, {200, 200, 210, 255}, 1, "panel");
+        char head[64];
+        std::snprintf(head, sizeof head, g.first == g.last ? "beat %d" : "beats %d-%d", g.first, g.last);
+        d.text({px + 10, py + 18}, head, kInk, 13, false, "beats");
+        d.text({px + 10, py + 36}, "L " + (g.leader.empty() ? std::string("-") : g.leader), of(Dancer::Leader), 13, false, "move");
+        d.text({px + 10, py + 54}, "P " + (g.partner.empty() ? std::string("-") : g.partner), of(Dancer::Partner), 13, false, "move");
+        // A 50 cm grid.
+        for (int k = -6; k <= 6; ++k) {
+            double gx = std::round(cx / 50) * 50 + k * 50, gz = std::round(cz / 50) * 50 + k * 50;
+            glm::vec2 a = map({float(gx), float(cz - extent)}), b = map({float(gx), float(cz + extent)});
+            glm::vec2 c2 = map({float(cx - extent), float(gz)}), e = map({float(cx + extent), float(gz)});
+            float top = py + header + 4, bottom = py + header + o.panel - 4, left = px + 4, right = px + o.panel - 4;
+            if (a.x > left && a.x < right) d.line({a.x, top}, {a.x, bottom}, {225, 225, 232, 255});
+            if (c2.y > top && c2.y < bottom) d.line({left, c2.y}, {right, c2.y}, {225, 225, 232, 255});
+            (void)b, (void)e;
+        }
+        for (const Footprint& p : g.stance) {
+            std::vector<glm::vec2> pts;
+            for (auto w : foot_outline(p)) pts.push_back(map(w));
+            d.polygon(pts, {0, 0, 0, 0}, of(p.dancer, 140), 1.2f, "stance");
+        }
+        for (const Footprint* p : g.steps) {
+            std::vector<glm::vec2> pts;
+            for (auto w : foot_outline(*p)) pts.push_back(map(w));
+            char attr[96];
+            std::snprintf(attr, sizeof attr, "data-beat=\"%d\" data-dancer=\"%s\" data-foot=\"%s\"", p->beat, dancer_name(p->dancer),
+                          foot_name(p->foot));
+            d.polygon(pts, of(p->dancer, 150), of(p->dancer), 1, "step", attr);
+        }
+        // Numbers after all prints, so none is hidden under a later footprint.
+        for (const Footprint* p : g.steps) {
+            glm::vec2 c = map({float(p->x), float(p->z)});
+            d.text({c.x, c.y + 4}, std::to_string(p->beat), kInk, 13, true, "beat");
+        }
+        if (g.steps.empty()) d.text({px + o.panel * 0.5f, py + header + o.panel * 0.5f}, "no steps", kFaint, 13, true);
+    }
+    return d;
+}
+
+void write_chart(const DancePlan& plan, const Footprints& prints, const std::string& path, const ChartOptions& o) {
+    auto dot = path.rfind('.');
+    std::string ext = dot == std::string::npos ? "" : path.substr(dot);
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".svg" && ext != ".png") throw Error(path + ": unknown chart type '" + ext + "' (expected one of: .svg, .png)");
+    Drawing d = chart_drawing(plan, prints, o);
+    write_file_atomic(path, ext == ".svg" ? to_svg(d) : encode_png(to_image(d), 9));
+}
+
+} // namespace duet::viewer

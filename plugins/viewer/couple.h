@@ -1,0 +1,33 @@
+// couple.h: everything the viewer shows — two motions, the plan, the song and the footprints.
+#pragma once
+
+#include "footprints.h"
+
+#include "duet/danceplan.h"
+#include "duet/motion.h"
+#include "duet/song.h"
+
+#include <memory>
+#include <vector>
+
+namespace duet::viewer {
+
+struct Couple {
+    std::shared_ptr<const Motion> leader;   // may be null: that dancer is not drawn
+    std::shared_ptr<const Motion> partner;
+    std::shared_ptr<const DancePlan> plan;  // may be null: no footprints, no moves in the HUD
+    std::shared_ptr<const Song> song;       // may be null: beats from the plan's tempo
+    Footprints prints;                      // filled by finish()
+    std::vector<double> beat_times;         // seconds of each 1-based plan beat (index beat-1)
+
+    // Computes beat_times and the footprints (from `footplan` when given, else from the plan).
+    void finish(const Footplan* footplan = nullptr);
+    // The length of the show: the song's, else the longest motion's, else the plan's.
+    double duration() const;
+    // Seconds of a 1-based plan beat.
+    double beat_time(int beat) const;
+    // The tempo at time t in beats per minute.
+    double bpm_at(double t) const;
+};
+
+} // namespace duet::viewer

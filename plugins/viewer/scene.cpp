@@ -1,0 +1,217 @@
+// scene.cpp: posing the bodies, choosing the footprints and the HUD for one moment.
+#include "scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace duet::viewer {
+
+std::vector<std::string> Hud::lines() const {
+    char buf[160];
+    std::vector<std::string> out;
+    std::snprintf(buf, sizeof buf, "%6.2f s   bar %d   count %d   %.0f bpm", time, bar, count, bpm);
+    out.push_back(buf);
+    out.push_back("leader:  " + (leader_move.empty() ? std::string("-") : leader_move));
+    out.push_back("partner: " + (partner_move.empty() ? std::string("-") : partner_move));
+    return out;
+}
+
+float bone_radius(const std::string& n) {
+    auto has = [&](const char* s) { return n.find(s) != std::string::npos; };
+    auto ends = [&](const char* s) {
+        size_t k = std::char_traits<char>::length(s);
+        return n.size() >= k && n.compare(n.size() - k, k, s) == 0;
+    };
+    if (has("HipJoint") || n == "Hips") return 8.0f;
+    if (has("UpLeg")) return 7.0f;
+    if (ends("Leg")) return 5.5f;
+    if (has("Foot")) return 4.5f;
+    if (has("Toe")) return 3.5f;
+    if (has("LowerBack") || has("Spine")) return 11.0f;
+    if (has("Neck")) return 5.5f;
+    if (has("Head")) return 9.0f;
+    if (has("Shoulder")) return 5.5f;
+    if (has("ForeArm")) return 3.8f;
+    if (ends("Arm")) return 4.6f;
+    if (has("Hand") || has("Finger") || has("Thumb") || has("Wrist")) return 2.8f;
+    return 4.0f;
+}
+
+void add_body(std::vector<Capsule>& out, const Motion& m, double t, const glm::vec3& colour) {
+    if (m.frames() == 0 || m.joints() == 0) return;
+    WorldPose pose = m.world_pose(t);
+    const Skeleton& sk = m.skeleton;
+    for (int j = 0; j < sk.size(); ++j) {
+        int p = sk.joints[size_t(j)].parent;
+        if (p >= 0) {
+            glm::vec3 a(pose.positions[size_t(p)]), b(pose.positions[size_t(j)]);
+            if (glm::length(b - a) > 0.5f) out.push_back({a, b, bone_radius(sk.joints[size_t(p)].name), colour});
+        }
+        if (sk.joints[size_t(j)].has_end_site) {
+            glm::vec3 a(pose.positions[size_t(j)]), b(end_site_position(sk, pose, j));
+            const std::string& name = sk.joints[size_t(j)].name;
+            if (name.find("Head") != std::string::npos) {
+                // The head: a sphere over the End Site segment rather than a thin stick.
+                out.push_back({(a + b) * 0.5f, (a + b) * 0.5f, 10.0f, colour});
+            } else if (glm::length(b - a) > 0.5f) {
+                out.push_back({a, b, std::min(bone_radius(name), 3.0f), colour});
+            }
+        }
+    }
+}
+
+namespace {
+
+// The current plan beat at t: the last one whose time is not after t (nullptr before the first).
+const PlanBeat* beat_at(const Couple& c, double t) {
+    if (!c.plan) return nullptr;
+    const PlanBeat* cur = nullptr;
+    for (const PlanBeat& b : c.plan->beats) {
+        if (c.beat_time(b.beat) <= t + 1e-6) cur = &b;
+        else break;
+    }
+    return cur;
+}
+
+int find_joint(const Motion& m, std::initializer_list<const char*> names) {
+    for (const char* n : names) {
+        int j = m.skeleton.find(n);
+        if (j >= 0) return j;
+    }
+    return -1;
+}
+
+// Links between the hands the plan joins at this beat (IK state of the leader's step, else the
+// partner's): the leader's left with the partner's right and so on, as two people facing.
+void add_hands(Scene& s, const Couple& c, const PlanBeat* b, double t) {
+    if (!b || !c.leader || !c.partner) return;
+    IKHand hand = IKHand::None;
+    if (b->leader && b->leader->ik.on()) hand = b->leader->ik.hand;
+    else if (b->partner && b->partner->ik.on()) hand = b->partner->ik.hand;
+    if (hand == IKHand::None) return;
+    WorldPose lp = c.leader->world_pose(t), pp = c.partner->world_pose(t);
+    auto link = [&](const char* leader_hand, const char* partner_hand) {
+        int a = find_joint(*c.leader, {leader_hand});
+        int b2 = find_joint(*c.partner, {partner_hand});
+        if (a < 0 || b2 < 0) return;
+        s.capsules.push_back({glm::vec3(lp.positions[size_t(a)]), glm::vec3(pp.positions[size_t(b2)]), 1.5f, s.palette.hands});
+    };
+    if (hand == IKHand::Both || hand == IKHand::Left) link("LeftHand", "RightHand");
+    if (hand == IKHand::Both || hand == IKHand::Right) link("RightHand", "LeftHand");
+}
+
+glm::vec3 root_of(const Motion& m, double t) {
+    WorldPose p = m.world_pose(t);
+    return p.positions.empty() ? glm::vec3(0.0f) : glm::vec3(p.positions[0]);
+}
+
+} // namespace
+
+Hud hud_at(const Couple& c, double t) {
+    Hud h;
+    h.time = t;
+    h.bpm = c.bpm_at(t);
+    if (c.song && !c.song->beats.empty()) {
+        const auto& beats = c.song->beats;
+        double f = c.song->beat_at(t);
+        size_t i = size_t(std::clamp(std::floor(f + 1e-6), 0.0, double(beats.size() - 1)));
+        h.bar = beats[i].bar;
+        int per_bar = 4;
+        for (const Bar& bar : c.song->bars)
+            if (bar.number == h.bar) per_bar = bar.beats;
+        h.count = per_bar == 4 ? ((h.bar - 1) % 2) * 4 + beats[i].beat : beats[i].beat;
+    } else {
+        double bps = h.bpm / 60.0;
+        long i = long(std::floor(std::max(0.0, t) * bps + 1e-6));
+        h.bar = int(i / 4) + 1;
+        h.count = int(i % 8) + 1;
+    }
+    if (const PlanBeat* b = beat_at(c, t)) {
+        char buf[32];
+        if (b->leader) {
+            std::snprintf(buf, sizeof buf, " (%d)", b->leader->move_beat);
+            h.leader_move = b->leader->move + buf;
+        }
+        if (b->partner) {
+            std::snprintf(buf, sizeof buf, " (%d)", b->partner->move_beat);
+            h.partner_move = b->partner->move + buf;
+        }
+    }
+    return h;
+}
+
+glm::vec3 smoothed_focus(const Couple& c, double t) {
+    glm::vec3 sum(0.0f);
+    int n = 0;
+    for (int k = -2; k <= 2; ++k) {
+        double tk = std::clamp(t + 0.25 * k, 0.0, std::max(0.0, c.duration()));
+        glm::vec3 centre(0.0f);
+        int m = 0;
+        for (const auto* motion : {c.leader.get(), c.partner.get()}) {
+            if (motion && motion->frames() > 0) {
+                centre += root_of(*motion, tk);
+                ++m;
+            }
+        }
+        if (m == 0) continue;
+        sum += centre / float(m);
+        ++n;
+    }
+    if (n == 0) return {kPartnerDistance * 0.5f, 90.0f, 0.0f};
+    glm::vec3 f = sum / float(n);
+    f.y = 90.0f;  // look at the chest height, not at the bobbing hips
+    return f;
+}
+
+Scene build_scene(const Couple& c, double t, const SceneOptions& o) {
+    Scene s;
+    if (c.leader) add_body(s.capsules, *c.leader, t, s.palette.leader);
+    if (c.partner) add_body(s.capsules, *c.partner, t, s.palette.partner);
+    const PlanBeat* now = beat_at(c, t);
+    add_hands(s, c, now, t);
+    for (const auto* motion : {c.leader.get(), c.partner.get()}) {
+        if (!motion || motion->frames() == 0) continue;
+        glm::vec3 r = root_of(*motion, t);
+        s.shadows.push_back({r.x, r.z, 28.0f});
+    }
+    s.focus = smoothed_focus(c, t);
+    s.hud = hud_at(c, t);
+
+    if (o.footprints) {
+        double beat_len = 60.0 / std::max(1.0, s.hud.bpm);
+        double from = t - o.past_beats * beat_len, to = t + o.future_beats * beat_len;
+        // Per dancer: the last print at or before t is current, the one after it is next.
+        for (int d = 0; d < 2; ++d) {
+            const Footprint* current = nullptr;
+            const Footprint* next = nullptr;
+            for (const Footprint& p : c.prints.steps) {
+                if (int(p.dancer) != d) continue;
+                if (p.time <= t + 1e-6) current = &p;
+                else if (!next) next = &p;
+            }
+            bool any = false;
+            for (const Footprint& p : c.prints.steps) {
+                if (int(p.dancer) != d || p.time < from || p.time > to) continue;
+                any = true;
+                FloorPrint fp{p, PrintState::Future, s.palette.of(p.dancer), 0.45f};
+                if (&p == current) fp.state = PrintState::Current, fp.alpha = 1.0f;
+                else if (&p == next) fp.state = PrintState::Next, fp.alpha = 0.8f;
+                else if (p.time <= t) fp.state = PrintState::Past, fp.alpha = 0.25f;
+                s.prints.push_back(fp);
+                if (o.labels) {
+                    glm::vec3 col = fp.state == PrintState::Current ? glm::vec3(1.0f) : glm::vec3(0.9f);
+                    s.labels.push_back({glm::vec3(float(p.x), 1.0f, float(p.z)), std::to_string(p.beat), col});
+                }
+            }
+            if (!any && current == nullptr) {
+                // Before the first step: the stance, so the floor is never bare.
+                for (const Footprint& p : c.prints.stance)
+                    if (int(p.dancer) == d) s.prints.push_back({p, PrintState::Stance, s.palette.of(p.dancer), 0.35f});
+            }
+        }
+    }
+    return s;
+}
+
+} // namespace duet::viewer

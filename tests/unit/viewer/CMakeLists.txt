@@ -1,0 +1,14 @@
+# viewer_tests: the Lua-free domain code (footprints, scene, chart, PNG, ffmpeg arguments).
+duet_add_test(viewer_tests
+  SOURCES test_footprints.cpp test_scene.cpp test_image.cpp
+  LIBS duet_viewer_core)
+
+# viewer_gl_tests: rendering checked by pixels, frames and video, under Xvfb (xvfb-run -a) so
+# that both the EGL and the hidden-GLFW contexts are exercised. Skips (77) without a context.
+add_executable(viewer_gl_tests test_render.cpp test_video.cpp)
+target_link_libraries(viewer_gl_tests PRIVATE duet_doctest_main duet_viewer_core)
+set_target_properties(viewer_gl_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+add_test(NAME viewer_gl_tests
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_headless.sh $<TARGET_FILE:viewer_gl_tests>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(viewer_gl_tests PROPERTIES ENVIRONMENT "${DUET_TEST_ENV}" SKIP_RETURN_CODE 77 TIMEOUT 600)

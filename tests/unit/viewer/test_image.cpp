@@ -1,0 +1,106 @@
+// PNG round trips, the chart's SVG and PNG, and ffmpeg's command line.
+#include <doctest/doctest.h>
+
+#include "chart.h"
+#include "encoder.h"
+#include "image.h"
+#include "plans.h"
+#include "test_support.h"
+
+#include "duet/error.h"
+#include "duet/files.h"
+
+#include <filesystem>
+
+using namespace duet;
+using namespace duet::viewer;
+
+namespace {
+int count(const std::string& hay, const std::string& needle) {
+    int n = 0;
+    for (size_t p = hay.find(needle); p != std::string::npos; p = hay.find(needle, p + 1)) ++n;
+    return n;
+}
+} // namespace
+
+TEST_CASE("PNG encoding round-trips every pixel, and bad bytes are a clear error") {
+    Image img(7, 5);
+    for (size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = uint8_t(i * 37 % 251);
+    for (int level : {1, 9}) {
+        Image back = decode_png(encode_png(img, level), "mem.png");
+        REQUIRE(back.width == 7);
+        REQUIRE(back.height == 5);
+        CHECK(back.rgba == img.rgba);
+        CHECK(mean_abs_difference(img, back) == 0);
+    }
+    CHECK_THROWS_WITH_AS(decode_png("not a png", "x.png"), doctest::Contains("x.png: byte 0"), Error);
+    std::string png = encode_png(img, 1);
+    CHECK_THROWS_AS(decode_png(std::string_view(png).substr(0, png.size() / 2), "half.png"), Error);
+    CHECK_THROWS_AS(mean_abs_difference(img, Image(3, 3)), Error);
+}
+
+TEST_CASE("the chart holds one footprint per planned step, numbered by beat, moves labelled") {
+    DancePlan plan = plans::mambo_plan(3);
+    Footprints prints = footprints_from_plan(plan);
+    std::string svg = to_svg(chart_drawing(plan, prints));
+    CHECK(count(svg, "class=\"step\"") == plans::moving_steps(plan));
+    CHECK(count(svg, "data-dancer=\"leader\"") == 18);
+    CHECK(count(svg, "class=\"panel\"") == 3);  // one panel per leader move
+    CHECK(count(svg, "class=\"beat\"") == plans::moving_steps(plan));
+    CHECK(svg.find(">beats 9-16<") != std::string::npos);
+    CHECK(svg.find(">L Mambo<") != std::string::npos);
+    CHECK(svg.find(">P Mambo_P<") != std::string::npos);
+    CHECK(svg.find(">17<") != std::string::npos);  // beat 17's number
+}
+
+TEST_CASE("the chart's PNG shows both dancers' colours, and the file is written by extension") {
+    DancePlan plan = plans::mambo_plan(1);
+    Footprints prints = footprints_from_plan(plan);
+    std::string dir = duet::test::temp_dir("viewer-chart");
+    write_chart(plan, prints, dir + "/plan.png");
+    write_chart(plan, prints, dir + "/plan.svg");
+    Image img = decode_png(read_file(dir + "/plan.png"), "plan.png");
+    int blue = 0, red = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const uint8_t* p = img.at(x, y);
+            blue += p[2] > 180 && p[0] < 120;
+            red += p[0] > 180 && p[2] < 120;
+        }
+    CHECK(blue > 100);
+    CHECK(red > 100);
+    CHECK(std::filesystem::file_size(dir + "/plan.svg") > 1000);
+    CHECK_THROWS_WITH_AS(write_chart(plan, prints, dir + "/plan.pdf"), doctest::Contains("expected one of: .svg, .png"), Error);
+    // Same plan, same bytes.
+    std::string a = read_file(dir + "/plan.png");
+    write_chart(plan, prints, dir + "/plan2.png");
+    CHECK(read_file(dir + "/plan2.png") == a);
+}
+
+TEST_CASE("ffmpeg gets raw RGBA on stdin, the audio trimmed to the video, and bit-exact flags") {
+    EncoderOptions o;
+    o.path = "out/.duet.mp4.partial";
+    o.format = muxer_for("out/duet.mp4");
+    o.width = 640;
+    o.height = 360;
+    o.fps = 30;
+    o.audio = "song.wav";
+    o.audio_from = 2;
+    o.audio_length = 5;
+    auto a = ffmpeg_arguments(o);
+    auto has = [&](const std::string& x, const std::string& y) {
+        for (size_t i = 0; i + 1 < a.size(); ++i)
+            if (a[i] == x && a[i + 1] == y) return true;
+        return false;
+    };
+    CHECK(has("-s", "640x360"));
+    CHECK(has("-pix_fmt", "rgba"));
+    CHECK(has("-i", "pipe:0"));
+    CHECK(has("-i", "song.wav"));
+    CHECK(has("-map", "1:a"));
+    CHECK(has("-f", "mp4"));
+    CHECK(has("-fflags", "+bitexact"));
+    CHECK(a.back() == o.path);
+    CHECK(muxer_for("x.MKV") == "matroska");
+    CHECK_THROWS_WITH_AS(muxer_for("x.gif"), doctest::Contains("expected one of"), Error);
+}
