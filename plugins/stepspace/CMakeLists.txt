@@ -9,10 +9,11 @@ add_library(duet_stepspace_core STATIC
   steps.cpp
   step_database.cpp
   procedural_steps.cpp
+  footplan_convert.cpp footplan_csv.cpp example_clip.cpp step_warp.cpp leg_plant.cpp synthesis.cpp evaluate.cpp
 )
 target_link_libraries(duet_stepspace_core PUBLIC libduet)
 target_include_directories(duet_stepspace_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GLM_INCLUDE_DIR})
 
 duet_add_plugin(stepspace
-  SOURCES plugin.cpp wrap_Motion.cpp wrap_StepDatabase.cpp
+  SOURCES plugin.cpp wrap_Motion.cpp wrap_StepDatabase.cpp wrap_Footplan.cpp wrap_synthesis.cpp
   LIBS duet_stepspace_core)

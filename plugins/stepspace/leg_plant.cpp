@@ -1,0 +1,252 @@
+// Feet onto the footplan (leg_plant.h).
+#include "leg_plant.h"
+
+#include "contacts.h"
+#include "step_warp.h"
+
+#include "duet/two_bone.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace duet::stepspace {
+
+namespace {
+
+const glm::dvec3 kUp(0, 1, 0);
+
+// One leg in one frame, from forward kinematics of the blended motion.
+struct LegFrame {
+    glm::dvec3 hip, knee, ankle;
+    glm::dquat parent, thigh, shin, foot;  // world orientations (parent: the hip joint's parent)
+    double lowest = 0;                     // height of the lower of ankle and toe
+};
+
+// A stretch of time in which the plan holds a foot still, and the pose it is held in.
+struct Plant {
+    double from, to;             // seconds
+    FootPlacement at;            // the footprint
+    glm::dvec3 ankle;            // the held ankle
+    glm::dquat foot;             // the held world orientation of the foot
+};
+
+// Where a foot must be at each frame: the ankle and the foot's world orientation.
+struct FootTarget {
+    std::vector<glm::dvec3> ankle;
+    std::vector<glm::dquat> foot;
+};
+
+glm::dquat slerp_short(const glm::dquat& a, glm::dquat b, double u) {
+    if (glm::dot(a, b) < 0) b = -b;
+    return glm::normalize(glm::slerp(a, b, u));
+}
+
+// The leg at any time: ankle and foot orientation interpolated between frames.
+struct LegAt {
+    glm::dvec3 ankle;
+    glm::dquat foot;
+};
+LegAt leg_at(const std::vector<LegFrame>& leg, double dt, double t) {
+    const int n = int(leg.size());
+    const double f = std::clamp(t / dt, 0.0, double(n - 1));
+    const int f0 = int(f), f1 = std::min(f0 + 1, n - 1);
+    const double u = f - f0;
+    return {glm::mix(leg[size_t(f0)].ankle, leg[size_t(f1)].ankle, u), slerp_short(leg[size_t(f0)].foot, leg[size_t(f1)].foot, u)};
+}
+
+// The plants of one foot from its swings in the plan: before the first lift-off, between a
+// touch-down and the next lift-off, after the last touch-down.
+std::vector<Plant> plants_of(const DancerFootplan& plan, Foot foot, double duration) {
+    std::vector<Plant> out;
+    Plant p{0, duration, foot == Foot::Left ? plan.left : plan.right, {}, {}};
+    for (const Footstep& s : plan.steps) {
+        if (s.foot != foot) continue;
+        p.to = s.lift_off;
+        out.push_back(p);
+        p = Plant{s.touch_down, duration, s.f1, {}, {}};
+    }
+    out.push_back(p);
+    return out;
+}
+
+// Fills in the held pose of each plant: the foot as the motion has it at mid-stance, turned to
+// the footprint's heading, with its lowest point on the ground, the ankle over the footprint.
+void hold_poses(std::vector<Plant>& plants, const std::vector<LegFrame>& leg, const glm::dvec3& toe_offset, double ground, double dt) {
+    for (Plant& p : plants) {
+        const glm::dquat mid = leg_at(leg, dt, 0.5 * (p.from + p.to)).foot;
+        const double turn = wrap_angle(p.at.yaw - yaw_of(mid * toe_offset));
+        p.foot = glm::normalize(glm::angleAxis(turn, kUp) * mid);
+        const double toe_drop = std::min(0.0, (p.foot * toe_offset).y);
+        p.ankle = {p.at.x, ground - toe_drop, p.at.z};
+    }
+}
+
+FootTarget foot_targets(const std::vector<LegFrame>& leg, const std::vector<Plant>& plants, const glm::dvec3& toe_offset,
+                        double ground, double clearance, double dt) {
+    const int n = int(leg.size());
+    FootTarget out;
+    out.ankle.resize(size_t(n));
+    out.foot.resize(size_t(n));
+    size_t k = 0;
+    for (int f = 0; f < n; ++f) {
+        const double t = f * dt;
+        while (k + 1 < plants.size() && plants[k + 1].from <= t) ++k;
+        const Plant& held = plants[k];
+        if (t <= held.to || k + 1 >= plants.size()) {
+            out.ankle[size_t(f)] = held.ankle;
+            out.foot[size_t(f)] = held.foot;
+            continue;
+        }
+        // In the air between plant k and k + 1.
+        const Plant& next = plants[k + 1];
+        const double u = smoothstep((t - held.to) / (next.from - held.to));
+        const LegAt lift = leg_at(leg, dt, held.to), touch = leg_at(leg, dt, next.from);
+        const glm::dvec3 e0 = held.ankle - lift.ankle, e1 = next.ankle - touch.ankle;
+        const glm::dquat r0 = glm::normalize(held.foot * glm::inverse(lift.foot)), r1 = glm::normalize(next.foot * glm::inverse(touch.foot));
+        out.ankle[size_t(f)] = leg[size_t(f)].ankle + (1 - u) * e0 + u * e1;
+        out.foot[size_t(f)] = glm::normalize(slerp_short(r0, r1, u) * leg[size_t(f)].foot);
+    }
+    // Swings that stay too low get a bump.
+    for (size_t p = 0; p + 1 < plants.size(); ++p) {
+        const int a = std::max(0, int(std::ceil(plants[p].to / dt))), b = std::min(n - 1, int(std::floor(plants[p + 1].from / dt)));
+        double highest = -1e300;
+        for (int f = a; f <= b; ++f)
+            highest = std::max(highest, out.ankle[size_t(f)].y + std::min(0.0, (out.foot[size_t(f)] * toe_offset).y) - ground);
+        const double span = plants[p + 1].from - plants[p].to;
+        if (b < a || highest >= clearance || !(span > 0)) continue;
+        for (int f = a; f <= b; ++f) {
+            // 1 - w^6 over w in [-1, 1]: up and down steeply, so the foot does not hover
+            // near the floor before its touch-down.
+            const double w = 2 * std::clamp((f * dt - plants[p].to) / span, 0.0, 1.0) - 1;
+            out.ankle[size_t(f)].y += (clearance - highest) * (1 - w * w * w * w * w * w);
+        }
+    }
+    return out;
+}
+
+// Each value becomes the largest within `r` frames, then a box average of radius r/2 twice:
+// the result is smooth and never below the input.
+std::vector<double> smooth_upper(const std::vector<double>& v, int r) {
+    const int n = int(v.size());
+    std::vector<double> dil(v.size()), tmp(v.size());
+    for (int f = 0; f < n; ++f) {
+        double m = 0;
+        for (int g = std::max(0, f - r); g <= std::min(n - 1, f + r); ++g) m = std::max(m, v[size_t(g)]);
+        dil[size_t(f)] = m;
+    }
+    const int h = std::max(1, r / 2);
+    for (int pass = 0; pass < 2; ++pass) {
+        for (int f = 0; f < n; ++f) {
+            double sum = 0;
+            int cnt = 0;
+            for (int g = f - h; g <= f + h; ++g, ++cnt) sum += dil[size_t(std::clamp(g, 0, n - 1))];
+            tmp[size_t(f)] = sum / cnt;
+        }
+        dil.swap(tmp);
+    }
+    for (int f = 0; f < n; ++f) dil[size_t(f)] = std::max(dil[size_t(f)], v[size_t(f)]);
+    return dil;
+}
+
+} // namespace
+
+PlantReport plant_feet(Motion& m, const DancerFootplan& plan, const PlantOptions& o) {
+    PlantReport report;
+    const Skeleton& sk = m.skeleton;
+    const int n = m.frames();
+    if (n == 0) return report;
+    const double dt = m.frame_time;
+    const FootJoints legs[2] = {find_foot_joints(sk, Foot::Left), find_foot_joints(sk, Foot::Right)};
+    glm::dvec3 toe_offset[2];
+    for (int s = 0; s < 2; ++s) {
+        const Joint& ankle = sk.joints[size_t(legs[s].ankle)];
+        toe_offset[s] = legs[s].toe >= 0 ? sk.joints[size_t(legs[s].toe)].offset : ankle.end_site;
+    }
+
+    // 1. The legs as the blended motion has them.
+    std::vector<LegFrame> leg[2];
+    leg[0].resize(size_t(n)), leg[1].resize(size_t(n));
+    std::vector<double> lows;
+    lows.reserve(size_t(2 * n));
+    for (int f = 0; f < n; ++f) {
+        const WorldPose w = m.world_pose(f);
+        for (int s = 0; s < 2; ++s) {
+            const FootJoints& j = legs[s];
+            LegFrame& l = leg[s][size_t(f)];
+            l.hip = w.positions[size_t(j.hip)], l.knee = w.positions[size_t(j.knee)], l.ankle = w.positions[size_t(j.ankle)];
+            const int parent = sk.joints[size_t(j.hip)].parent;
+            l.parent = parent >= 0 ? w.orientations[size_t(parent)] : glm::dquat(1, 0, 0, 0);
+            l.thigh = w.orientations[size_t(j.hip)], l.shin = w.orientations[size_t(j.knee)], l.foot = w.orientations[size_t(j.ankle)];
+            l.lowest = std::min(l.ankle.y, (l.ankle + l.foot * toe_offset[s]).y);
+            lows.push_back(l.lowest);
+        }
+    }
+    // The ground: where the motion's feet rest, a low percentile of their lowest points (as
+    // footstep detection estimates the floor).
+    std::nth_element(lows.begin(), lows.begin() + std::ptrdiff_t(lows.size() / 50), lows.end());
+    const double ground = lows[lows.size() / 50];
+
+    // 2. Where the feet must be.
+    FootTarget target[2];
+    for (int s = 0; s < 2; ++s) {
+        std::vector<Plant> plants = plants_of(plan, Foot(s), (n - 1) * dt);
+        hold_poses(plants, leg[s], toe_offset[s], ground, dt);
+        target[s] = foot_targets(leg[s], plants, toe_offset[s], ground, o.min_clearance, dt);
+    }
+
+    // 3. The root follows the feet's mean horizontal correction, and drops where a leg cannot reach.
+    std::vector<glm::dvec2> shift(static_cast<size_t>(n));
+    std::vector<double> drop(size_t(n), 0.0);
+    double l1[2], l2[2];
+    for (int s = 0; s < 2; ++s) {
+        l1[s] = glm::length(sk.joints[size_t(legs[s].knee)].offset);
+        l2[s] = glm::length(sk.joints[size_t(legs[s].ankle)].offset);
+    }
+    for (int f = 0; f < n; ++f) {
+        glm::dvec2 c(0.0);
+        for (int s = 0; s < 2; ++s) {
+            const glm::dvec3 d = target[s].ankle[size_t(f)] - leg[s][size_t(f)].ankle;
+            c += 0.5 * glm::dvec2(d.x, d.z);
+        }
+        shift[size_t(f)] = c;
+        for (int s = 0; s < 2; ++s) {
+            const LegFrame& l = leg[s][size_t(f)];
+            const glm::dvec3& goal = target[s].ankle[size_t(f)];
+            const double reach = 0.995 * (l1[s] + l2[s]);
+            const double h = glm::length(glm::dvec2(goal.x, goal.z) - glm::dvec2(l.hip.x + c.x, l.hip.z + c.y));
+            const double dy = l.hip.y - goal.y;
+            const double need = h >= reach ? dy : dy - std::sqrt(reach * reach - h * h);
+            drop[size_t(f)] = std::max(drop[size_t(f)], need);
+        }
+    }
+    drop = smooth_upper(drop, std::max(1, int(std::lround(0.12 / dt))));
+
+    // 4. Two-bone IK per leg and frame.
+    const size_t nj = size_t(m.joints());
+    for (int f = 0; f < n; ++f) {
+        const glm::dvec3 move(shift[size_t(f)].x, -drop[size_t(f)], shift[size_t(f)].y);
+        report.max_drop = std::max(report.max_drop, drop[size_t(f)]);
+        m.root_positions[size_t(f)] += move;
+        for (int s = 0; s < 2; ++s) {
+            const LegFrame& l = leg[s][size_t(f)];
+            const glm::dvec3 hip = l.hip + move, knee = l.knee + move;
+            const glm::dvec3& goal = target[s].ankle[size_t(f)];
+            const glm::dquat& foot = target[s].foot[size_t(f)];
+            const glm::dvec3 front = direction_of_yaw(yaw_of(foot * toe_offset[s]));
+            const glm::dvec3 pole = knee + (knee - 0.5 * (hip + goal)) + 10.0 * front;
+            const TwoBoneResult ik = solve_two_bone(hip, l1[s], l2[s], goal, pole);
+            report.max_miss = std::max(report.max_miss, glm::length(ik.end - goal));
+            const glm::dquat aim_thigh = aim_rotation(l.knee - l.hip, ik.middle - hip);
+            const glm::dquat thigh = glm::normalize(aim_thigh * l.thigh);
+            const glm::dquat shin0 = aim_thigh * l.shin;
+            const glm::dquat shin = glm::normalize(aim_rotation(aim_thigh * (l.ankle - l.knee), ik.end - ik.middle) * shin0);
+            const FootJoints& j = legs[s];
+            m.rotations[size_t(f) * nj + size_t(j.hip)] = glm::normalize(glm::inverse(l.parent) * thigh);
+            m.rotations[size_t(f) * nj + size_t(j.knee)] = glm::normalize(glm::inverse(thigh) * shin);
+            m.rotations[size_t(f) * nj + size_t(j.ankle)] = glm::normalize(glm::inverse(shin) * foot);
+        }
+    }
+    return report;
+}
+
+} // namespace duet::stepspace

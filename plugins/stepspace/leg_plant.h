@@ -1,0 +1,41 @@
+// leg_plant.h: the spatial warp after blending — feet onto the footplan, legs by two-bone IK.
+//
+// Per foot, a target: while the footplan has the foot planted, the whole foot is held still —
+// the ankle exactly over its footprint, the foot's orientation the motion's own at mid-stance
+// turned to the footprint's heading, and so low that its lowest point (ankle or toe) rests on
+// the ground (a low percentile of the motion's foot heights, as footstep detection estimates
+// the floor). During a swing, the motion's own swing plus a correction that goes smoothly
+// (smoothstep) from the lift-off error (the held pose before minus the motion's foot at
+// lift-off) to the touch-down error (the held pose after minus the motion's foot at touch-
+// down): position offsets blend linearly, orientation offsets by slerp. So the path is
+// continuous, lands exactly on f1 at the touch-down time, and nothing slides or dips through
+// the floor while planted.
+// A swing whose foot would stay lower than `min_clearance` above the ground (a step in place
+// whose example barely lifts the foot) gets a bump over the swing (1 - w^6, w from -1 to 1),
+// so the foot visibly leaves the floor and comes down onto it (not hovering) on the beat.
+// The root is shifted by the mean of the two feet's horizontal corrections (half a swing
+// correction while the support foot needs none), and lowered where a leg would otherwise not
+// reach (a running maximum of the needed drop, then smoothed, so it never pops). Then each leg
+// is solved with the libduet analytic two-bone solver (duet/two_bone.h) — thigh and shin aimed
+// at the solved knee and ankle, the knee bending in its original plane, the foot given its
+// target orientation. No cross-plug-in dependency: the ik plug-in's leg service is not used.
+#pragma once
+
+#include "duet/footplan.h"
+#include "duet/motion.h"
+
+namespace duet::stepspace {
+
+struct PlantReport {
+    double max_miss = 0;     // cm: the largest distance between a solved ankle and its target
+    double max_drop = 0;     // cm: the most the root was lowered for reach
+};
+
+struct PlantOptions {
+    double min_clearance = 4;  // cm the lowest point of a swinging foot rises at least
+};
+
+// Rewrites the root positions and the leg joints' rotations of `motion` in place.
+PlantReport plant_feet(Motion& motion, const DancerFootplan& plan, const PlantOptions& options = {});
+
+} // namespace duet::stepspace

@@ -1,0 +1,127 @@
+// Lua binding of duet.Footplan (one dancer's footplan) and the conversion from a danceplan.
+//
+//   stepspace.footplans(plan, song [, {distance = 70, stance_ratio = 0.5, stance_width = 20,
+//                       correct_drift = true}]) -> leader, partner, drifts
+//       plan: duet.DancePlan; song: duet.Song. drifts: { {dancer=, move=, first_beat=,
+//       last_beat=, distance= (cm), degrees=, corrected=}, ... } for moves whose footprints
+//       do not return to where the move began.
+//   stepspace.load_footplan(path) -> Footplan            (the CSV file of footplan_csv.h)
+//   fp:save(path)  fp:dancer()  fp:duration()  fp:size()
+//   fp:steps() -> { {foot="left"|"right", beat= (1-based song beat, 0 if none), move=,
+//                    start=, lift_off=, touch_down=, ["end"]= (seconds),
+//                    f0={x=, z=, yaw=}, f1=..., sup=... (cm, radians)}, ... }
+//   fp:start() -> {left={x=, z=, yaw=}, right=...}       (the feet at time 0)
+#include "footplan_convert.h"
+#include "footplan_csv.h"
+
+#include "duet/danceplan.h"
+#include "duet/luax.h"
+#include "duet/song.h"
+
+namespace duet::stepspace {
+
+namespace {
+
+constexpr const char* kFootplan = "duet.Footplan";
+
+const std::shared_ptr<DancerFootplan>& self(lua_State* L) { return lua::check_object<DancerFootplan>(L, 1, kFootplan); }
+
+void push_placement(lua_State* L, const char* key, const FootPlacement& p) {
+    lua_createtable(L, 0, 3);
+    lua::set_field(L, "x", p.x), lua::set_field(L, "z", p.z), lua::set_field(L, "yaw", p.yaw);
+    lua_setfield(L, -2, key);
+}
+
+int footplans(lua_State* L) {
+    return lua::guard(L, [&] {
+        const auto& plan = lua::check_object<DancePlan>(L, 1, "duet.DancePlan");
+        const auto& song = lua::check_object<Song>(L, 2, "duet.Song");
+        FootplanOptions o;
+        if (!lua_isnoneornil(L, 3)) {
+            lua::Options opt(L, 3, "stepspace.footplans", {"distance", "stance_ratio", "stance_width", "correct_drift"});
+            o.distance = opt.number("distance", o.distance);
+            o.stance_ratio = opt.number("stance_ratio", o.stance_ratio);
+            o.stance_width = opt.number("stance_width", o.stance_width);
+            o.correct_drift = opt.boolean("correct_drift", o.correct_drift);
+            if (!(o.stance_ratio > 0 && o.stance_ratio < 1)) opt.fail("stance_ratio", "a number between 0 and 1, exclusive");
+            if (!(o.distance >= 0 && o.distance < 1e6)) opt.fail("distance", "a distance in cm, 0 or more");
+            if (!(o.stance_width > 0 && o.stance_width < 1e4)) opt.fail("stance_width", "a positive width in cm");
+        }
+        FootplanResult r = make_footplans(*plan, *song, o);
+        lua::push_object(L, kFootplan, std::make_shared<DancerFootplan>(std::move(r.footplan.leader)));
+        lua::push_object(L, kFootplan, std::make_shared<DancerFootplan>(std::move(r.footplan.partner)));
+        lua_createtable(L, int(r.drifts.size()), 0);
+        for (size_t i = 0; i < r.drifts.size(); ++i) {
+            const MoveDrift& d = r.drifts[i];
+            lua_createtable(L, 0, 7);
+            lua::set_field(L, "dancer", d.dancer), lua::set_field(L, "move", d.move);
+            lua::set_field(L, "first_beat", d.first_beat), lua::set_field(L, "last_beat", d.last_beat);
+            lua::set_field(L, "distance", d.distance), lua::set_field(L, "degrees", d.degrees);
+            lua::set_field_bool(L, "corrected", d.corrected);
+            lua_rawseti(L, -2, lua_Integer(i + 1));
+        }
+        return 3;
+    });
+}
+
+int load_footplan(lua_State* L) {
+    return lua::guard(L, [&] {
+        lua::push_object(L, kFootplan, std::make_shared<DancerFootplan>(read_footplan_csv(lua::check_string(L, 1))));
+        return 1;
+    });
+}
+
+int save(lua_State* L) {
+    return lua::guard(L, [&] { write_footplan_csv(lua::check_string(L, 2), *self(L)); return 0; });
+}
+int dancer(lua_State* L) {
+    return lua::guard(L, [&] { lua_pushstring(L, self(L)->dancer.c_str()); return 1; });
+}
+int duration(lua_State* L) {
+    return lua::guard(L, [&] { lua_pushnumber(L, self(L)->duration); return 1; });
+}
+int size(lua_State* L) {
+    return lua::guard(L, [&] { lua_pushinteger(L, lua_Integer(self(L)->steps.size())); return 1; });
+}
+
+int start(lua_State* L) {
+    return lua::guard(L, [&] {
+        const DancerFootplan& fp = *self(L);
+        lua_createtable(L, 0, 2);
+        push_placement(L, "left", fp.left);
+        push_placement(L, "right", fp.right);
+        return 1;
+    });
+}
+
+int steps(lua_State* L) {
+    return lua::guard(L, [&] {
+        const DancerFootplan& fp = *self(L);
+        lua_createtable(L, int(fp.steps.size()), 0);
+        for (size_t i = 0; i < fp.steps.size(); ++i) {
+            const Footstep& s = fp.steps[i];
+            lua_createtable(L, 0, 11);
+            lua::set_field(L, "foot", foot_name(s.foot));
+            lua::set_field(L, "beat", s.beat + 1);
+            lua::set_field(L, "move", s.move);
+            lua::set_field(L, "start", s.start), lua::set_field(L, "lift_off", s.lift_off);
+            lua::set_field(L, "touch_down", s.touch_down), lua::set_field(L, "end", s.end);
+            push_placement(L, "f0", s.f0), push_placement(L, "f1", s.f1), push_placement(L, "sup", s.sup);
+            lua_rawseti(L, -2, lua_Integer(i + 1));
+        }
+        return 1;
+    });
+}
+
+} // namespace
+
+// Called with the module table on top of the stack.
+void open_footplan_api(lua_State* L) {
+    static const luaL_Reg methods[] = {{"save", save},   {"dancer", dancer}, {"duration", duration}, {"size", size},
+                                       {"start", start}, {"steps", steps},   {nullptr, nullptr}};
+    lua::define_class<DancerFootplan>(L, kFootplan, methods);
+    static const luaL_Reg functions[] = {{"footplans", footplans}, {"load_footplan", load_footplan}, {nullptr, nullptr}};
+    luaL_setfuncs(L, functions, 0);
+}
+
+} // namespace duet::stepspace

@@ -1,0 +1,183 @@
+// Lua binding of synthesis and evaluation.
+//
+//   stepspace.synthesize(footplan, db [, {fps = 60, seed = 0, role = "leader"|"partner",
+//                        candidates = 8, continuity = 0.3, variety = 0.05, timing_weight = 0.5,
+//                        fit_weight = 0.25, max_stretch = 2.5, min_clearance = 4}])
+//       -> Motion, report     report: {role=, steps=, max_miss= (cm), max_drop= (cm),
+//                                      clips = {path per step}, distance = mean query distance}
+//   stepspace.evaluate{leader = Motion, partner = Motion, footplans = {fl, fp}, song = Song}
+//       -> {leader = {...}, partner = {...}, couple = {...}}   (evaluate.h; figures that could
+//          not be measured are absent). footplans and song are optional (reference clips);
+//          partner is optional (no couple figures then). Per dancer, timing_ms lists each
+//          planned step's touch-down found minus planned (false: none found).
+#include "evaluate.h"
+#include "synthesis.h"
+
+#include "duet/luax.h"
+
+#include <cmath>
+
+namespace duet::stepspace {
+
+namespace {
+
+void set_measured(lua_State* L, const char* key, double v) {
+    if (std::isfinite(v)) lua::set_field(L, key, v);
+}
+
+void push_dancer(lua_State* L, const DancerEvaluation& e) {
+    lua_createtable(L, 0, 20);
+    lua::set_field(L, "steps", e.steps);
+    set_measured(L, "placement_mean_cm", e.placement_mean_cm);
+    set_measured(L, "placement_max_cm", e.placement_max_cm);
+    set_measured(L, "heading_error_mean_deg", e.heading_error_mean_deg);
+    set_measured(L, "heading_error_max_deg", e.heading_error_max_deg);
+    lua::set_field(L, "touchdowns_found", e.touchdowns_found);
+    lua::set_field(L, "touchdowns_within_frame", e.touchdowns_within_frame);
+    set_measured(L, "timing_mean_ms", e.timing_mean_ms);
+    set_measured(L, "timing_max_ms", e.timing_max_ms);
+    lua::set_field(L, "stances", e.stances);
+    set_measured(L, "slide_mean_cm", e.slide_mean_cm);
+    set_measured(L, "slide_max_cm", e.slide_max_cm);
+    set_measured(L, "contact_to_beat_mean_ms", e.contact_to_beat_mean_ms);
+    set_measured(L, "contact_to_beat_median_ms", e.contact_to_beat_median_ms);
+    lua::set_field(L, "root_drift_cm", e.root_drift_cm);
+    lua::set_field(L, "root_wander_cm", e.root_wander_cm);
+    lua::set_field(L, "heading_drift_deg", e.heading_drift_deg);
+    set_measured(L, "frame_ms", e.frame_time * 1000);
+    lua_createtable(L, int(e.timing_ms.size()), 0);
+    for (size_t i = 0; i < e.timing_ms.size(); ++i) {
+        if (std::isfinite(e.timing_ms[i])) lua_pushnumber(L, e.timing_ms[i]);
+        else lua_pushboolean(L, 0);  // missed
+        lua_rawseti(L, -2, lua_Integer(i + 1));
+    }
+    lua_setfield(L, -2, "timing_ms");
+}
+
+// The footplan value at the top of the stack, or nullptr for nil.
+std::shared_ptr<DancerFootplan> footplan_at(lua_State* L, int idx, const lua::Options& o) {
+    if (lua_isnil(L, idx)) return nullptr;
+    auto fp = lua::test_object<DancerFootplan>(L, idx, "duet.Footplan");
+    if (!fp) o.fail("footplans", "{leader, partner} of duet.Footplan");
+    return fp;
+}
+
+int synthesize_lua(lua_State* L) {
+    return lua::guard(L, [&] {
+        const auto& fp = lua::check_object<DancerFootplan>(L, 1, "duet.Footplan");
+        const auto& db = lua::check_object<StepDatabase>(L, 2, "duet.StepDatabase");
+        SynthesisOptions so;
+        if (!lua_isnoneornil(L, 3)) {
+            lua::Options o(L, 3, "stepspace.synthesize", {"fps", "seed", "role", "candidates", "continuity", "variety", "timing_weight",
+                                                          "fit_weight", "max_stretch", "min_clearance"});
+            so.fps = o.number("fps", so.fps);
+            if (!(so.fps > 0 && so.fps <= 1000)) o.fail("fps", "frames per second in (0, 1000]");
+            const long long seed = o.integer("seed", 0);
+            if (seed < 0) o.fail("seed", "an integer, 0 or more");
+            so.seed = uint64_t(seed);
+            if (o.has("role")) so.role = o.choice("role", "leader", {"leader", "partner"});
+            const long long k = o.integer("candidates", so.candidates);
+            if (k < 1 || k > 1000) o.fail("candidates", "an integer from 1 to 1000");
+            so.candidates = int(k);
+            so.continuity = o.number("continuity", so.continuity);
+            so.variety = o.number("variety", so.variety);
+            so.timing_weight = o.number("timing_weight", so.timing_weight);
+            so.fit_weight = o.number("fit_weight", so.fit_weight);
+            so.max_stretch = o.number("max_stretch", so.max_stretch);
+            so.min_clearance = o.number("min_clearance", so.min_clearance);
+            for (const char* key : {"continuity", "variety", "timing_weight", "fit_weight", "min_clearance"})
+                if (!(o.number(key, 0) >= 0)) o.fail(key, "a number, 0 or more");
+            if (!(so.max_stretch >= 1)) o.fail("max_stretch", "a number, 1 or more");
+        }
+        SynthesisReport report;
+        auto motion = std::make_shared<Motion>(synthesize(*fp, *db, so, &report));
+        lua::push_object(L, "duet.Motion", std::move(motion));
+        lua_createtable(L, 0, 6);
+        lua::set_field(L, "role", report.role);
+        lua::set_field(L, "steps", int(report.chosen.size()));
+        lua::set_field(L, "max_miss", report.plant.max_miss);
+        lua::set_field(L, "max_drop", report.plant.max_drop);
+        double sum = 0;
+        lua_createtable(L, int(report.chosen.size()), 0);
+        for (size_t i = 0; i < report.chosen.size(); ++i) {
+            const Step& s = db->steps()[size_t(report.chosen[i].step)];
+            lua_pushstring(L, (db->clips()[size_t(s.clip)].path + (s.mirrored ? " (mirrored)" : "")).c_str());
+            lua_rawseti(L, -2, lua_Integer(i + 1));
+            sum += report.chosen[i].distance;
+        }
+        lua_setfield(L, -2, "clips");
+        lua::set_field(L, "distance", report.chosen.empty() ? 0.0 : sum / double(report.chosen.size()));
+        return 2;
+    });
+}
+
+int evaluate_lua(lua_State* L) {
+    return lua::guard(L, [&] {
+        lua::Options o(L, 1, "stepspace.evaluate", {"leader", "partner", "footplans", "song"});
+        o.require("leader");
+        o.push("leader");
+        auto leader = lua::test_object<Motion>(L, -1, "duet.Motion");
+        if (!leader) o.fail("leader", "duet.Motion");
+        lua_pop(L, 1);
+        std::shared_ptr<Motion> partner;
+        if (o.push("partner") != LUA_TNIL) {
+            partner = lua::test_object<Motion>(L, -1, "duet.Motion");
+            if (!partner) o.fail("partner", "duet.Motion");
+        }
+        lua_pop(L, 1);
+        std::shared_ptr<DancerFootplan> plans[2];
+        const int t = o.push("footplans");
+        if (t == LUA_TTABLE) {
+            for (int i = 0; i < 2; ++i) {
+                lua_rawgeti(L, -1, i + 1);
+                plans[i] = footplan_at(L, -1, o);
+                lua_pop(L, 1);
+            }
+        } else if (t != LUA_TNIL) {
+            o.fail("footplans", "{leader, partner} of duet.Footplan");
+        }
+        lua_pop(L, 1);
+        std::shared_ptr<Song> song;
+        if (o.push("song") != LUA_TNIL) {
+            song = lua::test_object<Song>(L, -1, "duet.Song");
+            if (!song) o.fail("song", "duet.Song");
+        }
+        lua_pop(L, 1);
+
+        const DancerEvaluation el = evaluate_dancer(*leader, plans[0].get(), song.get());
+        lua_createtable(L, 0, 3);
+        push_dancer(L, el);
+        lua_setfield(L, -2, "leader");
+        if (partner) {
+            const DancerEvaluation ep = evaluate_dancer(*partner, plans[1].get(), song.get());
+            push_dancer(L, ep);
+            lua_setfield(L, -2, "partner");
+            const CoupleEvaluation c = evaluate_couple(*leader, *partner);
+            push_dancer(L, combine(el, ep));
+            lua::set_field(L, "frames", c.frames);
+            set_measured(L, "trunk_min_cm", c.trunk_min_cm);
+            set_measured(L, "legs_min_cm", c.legs_min_cm);
+            set_measured(L, "hip_median_cm", c.hip_median_cm);
+            set_measured(L, "hip_p5_cm", c.hip_p5_cm);
+            set_measured(L, "hip_min_cm", c.hip_min_cm);
+            set_measured(L, "hip_max_cm", c.hip_max_cm);
+            set_measured(L, "facing_fraction", c.facing_fraction);
+            lua_setfield(L, -2, "couple");
+        }
+        return 1;
+    });
+}
+
+} // namespace
+
+void open_footplan_api(lua_State* L);  // wrap_Footplan.cpp
+
+// Adds footplans, load_footplan, synthesize and evaluate to the module table on top of the stack.
+int open_synthesis_api(lua_State* L) {
+    open_footplan_api(L);
+    static const luaL_Reg functions[] = {{"synthesize", synthesize_lua}, {"evaluate", evaluate_lua}, {nullptr, nullptr}};
+    luaL_setfuncs(L, functions, 0);
+    return 0;
+}
+
+} // namespace duet::stepspace

@@ -1,0 +1,57 @@
+// Synthesis of both dancers for a 3-minute song at 60 fps, on the built-in steps; the counter
+// "x_realtime" is song seconds per second of synthesis on one core (goal: at least 100).
+#include "evaluate.h"
+#include "footplan_convert.h"
+#include "plans.h"
+#include "step_database.h"
+#include "synthesis.h"
+
+#include <benchmark/benchmark.h>
+
+using namespace duet;
+using namespace duet::stepspace;
+
+namespace {
+
+// 3 minutes at 180 bpm: 540 beats of the appendix's moves, in turn.
+FootplanResult three_minutes() {
+    std::vector<test::MovePair> moves;
+    while (moves.size() * 8 < 536) {
+        const size_t k = moves.size() % 3;
+        moves.push_back(k == 0 ? test::MovePair{"Mambo", test::mambo(), "Mambo_P", test::mambo_p()}
+                        : k == 1 ? test::MovePair{"TurnRight", test::turn_right(), "Mambo_P", test::mambo_p()}
+                                 : test::MovePair{"Pasito", test::pasito(), "Mambo_P", test::mambo_p()});
+    }
+    return make_footplans(test::make_plan(moves), test::steady(180, 540, 0.0), {});
+}
+
+void BM_SynthesizeCouple(benchmark::State& state) {
+    const FootplanResult fr = three_minutes();
+    const StepDatabase db = builtin_database();
+    for (auto _ : state) {
+        Motion l = synthesize(fr.footplan.leader, db);
+        Motion p = synthesize(fr.footplan.partner, db);
+        benchmark::DoNotOptimize(l.rotations.data());
+        benchmark::DoNotOptimize(p.rotations.data());
+    }
+    state.counters["song_s"] = fr.footplan.leader.duration;
+    state.counters["x_realtime"] =
+        benchmark::Counter(fr.footplan.leader.duration * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SynthesizeCouple)->Unit(benchmark::kMillisecond);
+
+void BM_EvaluateCouple(benchmark::State& state) {
+    const FootplanResult fr = three_minutes();
+    const StepDatabase db = builtin_database();
+    const Motion l = synthesize(fr.footplan.leader, db), p = synthesize(fr.footplan.partner, db);
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(evaluate_dancer(l, &fr.footplan.leader, nullptr).slide_mean_cm);
+        benchmark::DoNotOptimize(evaluate_dancer(p, &fr.footplan.partner, nullptr).slide_mean_cm);
+        benchmark::DoNotOptimize(evaluate_couple(l, p).hip_median_cm);
+    }
+}
+BENCHMARK(BM_EvaluateCouple)->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,181 @@
+// Danceplan -> footplan conversion on hand-made plans.
+#include <doctest/doctest.h>
+
+#include "footplan_convert.h"
+#include "plans.h"
+#include "steps.h"
+
+#include "duet/error.h"
+
+#include <cmath>
+
+using namespace duet;
+using namespace duet::stepspace;
+using duet::test::make_plan;
+using duet::test::steady;
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+void check_at(const FootPlacement& p, double x, double z, double yaw_deg, double tol = 1e-9) {
+    CHECK(std::abs(p.x - x) <= tol);
+    CHECK(std::abs(p.z - z) <= tol);
+    CHECK(std::abs(wrap_angle(p.yaw - yaw_deg * kDeg)) <= tol);
+}
+
+// Where each foot stands after the last step.
+void final_feet(const DancerFootplan& fp, FootPlacement& left, FootPlacement& right) {
+    left = fp.left, right = fp.right;
+    for (const Footstep& s : fp.steps) (s.foot == Foot::Left ? left : right) = s.f1;
+}
+} // namespace
+
+TEST_CASE("both dancers start in a neutral stance, the partner facing the leader at the distance") {
+    const DancePlan plan = make_plan({{"Mambo", test::mambo(), "Mambo_P", test::mambo_p()}});
+    FootplanOptions o;
+    o.distance = 70;
+    const FootplanResult r = make_footplans(plan, steady(120, 8), o);
+    check_at(r.footplan.leader.left, 0, -10, 0);
+    check_at(r.footplan.leader.right, 0, 10, 0);
+    // Facing -X: its right hand side is -Z, so its left foot is at +Z.
+    check_at(r.footplan.partner.left, 70, 10, 180);
+    check_at(r.footplan.partner.right, 70, -10, 180);
+    CHECK(r.footplan.leader.dancer == "leader");
+    CHECK(r.footplan.partner.dancer == "partner");
+}
+
+TEST_CASE("Mambo: relative steps accumulate as FORMATS.md says and return to neutral") {
+    const DancePlan plan = make_plan({{"Mambo", test::mambo(), "Mambo_P", test::mambo_p()}});
+    const FootplanResult r = make_footplans(plan, steady(120, 8), {});
+    const DancerFootplan& l = r.footplan.leader;
+    REQUIRE(l.steps.size() == 6);  // two pause beats
+    // Beat 1: the left foot 20 forward, staying 20 left of the right foot.
+    CHECK(l.steps[0].foot == Foot::Left);
+    check_at(l.steps[0].f1, 20, -10, 0);
+    check_at(l.steps[0].sup, 0, 10, 0);
+    check_at(l.steps[0].f0, 0, -10, 0);
+    // Beat 2: weight back on the right foot, 20 back and 20 right of the left.
+    check_at(l.steps[1].f1, 0, 10, 0);
+    check_at(l.steps[1].sup, 20, -10, 0);
+    // Beat 3: the left foot closes beside the right.
+    check_at(l.steps[2].f1, 0, -10, 0);
+    CHECK(r.drifts.empty());
+    FootPlacement left, right;
+    final_feet(l, left, right);
+    check_at(left, 0, -10, 0);
+    check_at(right, 0, 10, 0);
+    // The partner mirrors it: its right foot steps back (towards +X, away from the leader).
+    const DancerFootplan& p = r.footplan.partner;
+    REQUIRE(p.steps.size() == 6);
+    CHECK(p.steps[0].foot == Foot::Right);
+    check_at(p.steps[0].f1, 90, -10, 180);
+    final_feet(p, left, right);
+    check_at(left, 70, 10, 180);
+    check_at(right, 70, -10, 180);
+}
+
+TEST_CASE("times come from the beat grid: touch-down on the beat, stance and swing by stance_ratio") {
+    const DancePlan plan = make_plan({{"Mambo", test::mambo(), "Mambo_P", test::mambo_p()}});
+    const Song song = steady(120, 8, 0.5);  // beats every 0.5 s from 0.5 s
+    for (double ratio : {0.5, 0.25}) {
+        FootplanOptions o;
+        o.stance_ratio = ratio;
+        const DancerFootplan l = make_footplans(plan, song, o).footplan.leader;
+        REQUIRE(l.steps.size() == 6);
+        const int beats[6] = {0, 1, 2, 4, 5, 6};  // 0-based song beats with a step
+        for (size_t i = 0; i < 6; ++i) {
+            const Footstep& s = l.steps[i];
+            CHECK(s.beat == beats[i]);
+            CHECK(s.touch_down == doctest::Approx(song.beats[size_t(beats[i])].time));
+            // The lift-off is `ratio` of the way from the previous beat (extrapolated before beat 1).
+            CHECK(s.lift_off == doctest::Approx(s.touch_down - 0.5 + ratio * 0.5));
+            CHECK(s.start == doctest::Approx(i == 0 ? 0.0 : l.steps[i - 1].touch_down));
+            if (i + 1 < 6) CHECK(s.end == doctest::Approx(l.steps[i + 1].lift_off));
+            CHECK(s.move == "Mambo");
+        }
+        CHECK(l.steps.back().end == doctest::Approx(l.duration));
+    }
+}
+
+TEST_CASE("a null step keeps both feet planted: no footstep, a longer stance before the next") {
+    const DancePlan plan = make_plan({{"Mambo", test::mambo(), "Mambo_P", test::mambo_p()}});
+    const Song song = steady(120, 8, 0.5);
+    const DancerFootplan l = make_footplans(plan, song, {}).footplan.leader;
+    // Beat 4 (index 3) is the pause: the step of beat 5 follows the one of beat 3.
+    REQUIRE(l.steps.size() == 6);
+    CHECK(l.steps[2].beat == 2);
+    CHECK(l.steps[3].beat == 4);
+    for (const Footstep& s : l.steps) CHECK(s.beat != 3);
+    // Both feet stay where beat 3 put them until beat 5's lift-off, half a beat before it.
+    CHECK(l.steps[3].start == doctest::Approx(song.beats[2].time));
+    CHECK(l.steps[3].stance_before() == doctest::Approx(0.75));
+    check_at(l.steps[3].f0, 0, 10, 0);
+    check_at(l.steps[3].sup, 0, -10, 0);
+}
+
+TEST_CASE("a run of steps by the same foot is one long stance of the other") {
+    const DancePlan plan = make_plan({{"Pasito", test::pasito(), "Pasito_P", {}}});
+    const DancerFootplan l = make_footplans(plan, steady(120, 8), {}).footplan.leader;
+    REQUIRE(l.steps.size() == 8);
+    for (int i = 0; i < 4; ++i) {
+        CHECK(l.steps[size_t(i)].foot == Foot::Left);
+        check_at(l.steps[size_t(i)].sup, 0, 10, 0);  // the right foot never moves
+        if (i > 0) check_at(l.steps[size_t(i)].f0, l.steps[size_t(i - 1)].f1.x, l.steps[size_t(i - 1)].f1.z, 0);
+    }
+    check_at(l.steps[0].f1, 20, 20, 0);   // (20, 10) from the right foot at z = 10
+    check_at(l.steps[1].f1, 20, -20, 0);
+    check_at(l.steps[3].f1, 0, -10, 0);   // closes: back to neutral
+    for (int i = 4; i < 8; ++i) {
+        CHECK(l.steps[size_t(i)].foot == Foot::Right);
+        check_at(l.steps[size_t(i)].sup, 0, -10, 0);
+    }
+    CHECK(make_footplans(plan, steady(120, 8), {}).drifts.empty());
+    // The partner has no steps at all: no footsteps, its feet stay in the neutral stance.
+    CHECK(make_footplans(plan, steady(120, 8), {}).footplan.partner.steps.empty());
+}
+
+TEST_CASE("a turn: the half turns land as planned; the two degrees it drifts are reported and taken out") {
+    const DancePlan plan = make_plan({{"TurnRight", test::turn_right(), "Mambo_P", test::mambo_p()},
+                                      {"TurnRight", test::turn_right(), "Mambo_P", test::mambo_p()}});
+    FootplanOptions keep;
+    keep.correct_drift = false;
+    const FootplanResult raw = make_footplans(plan, steady(120, 16), keep);
+    REQUIRE(raw.drifts.size() == 2);
+    CHECK(raw.drifts[0].dancer == "leader");
+    CHECK(raw.drifts[0].move == "TurnRight");
+    CHECK(raw.drifts[0].first_beat == 1);
+    CHECK(raw.drifts[0].last_beat == 8);
+    CHECK(raw.drifts[0].degrees == doctest::Approx(2.0).epsilon(0.01));
+    CHECK_FALSE(raw.drifts[0].corrected);
+    const DancerFootplan& l = raw.footplan.leader;
+    // Beat 2: the right foot lands turned by -179 degrees; beat 3 the left follows it round.
+    check_at(l.steps[1].f1, 0, 10, -179, 1e-9);
+    CHECK(std::abs(wrap_angle(l.steps[2].f1.yaw - 2 * kDeg)) < 1e-9);
+    // Uncorrected, the second turn starts 2 degrees off and ends 4 degrees off.
+    FootPlacement left, right;
+    final_feet(l, left, right);
+    CHECK(std::abs(wrap_angle(left.yaw)) / kDeg == doctest::Approx(4).epsilon(0.01));
+
+    const FootplanResult fixed = make_footplans(plan, steady(120, 16), {});
+    REQUIRE(fixed.drifts.size() == 2);
+    CHECK(fixed.drifts[0].corrected);
+    final_feet(fixed.footplan.leader, left, right);
+    check_at(left, 0, -10, 0, 1e-9);
+    check_at(right, 0, 10, 0, 1e-9);
+    // The turn itself is still there, one step's share of the correction off at most.
+    CHECK(std::abs(wrap_angle(fixed.footplan.leader.steps[1].f1.yaw + 179 * kDeg)) < 1.0 * kDeg);
+    // The partner danced Mambo_P, which returns by itself: the couple keeps its placement.
+    for (const MoveDrift& d : fixed.drifts) CHECK(d.dancer == "leader");
+}
+
+TEST_CASE("bad options and plans are refused with a message") {
+    const DancePlan plan = make_plan({{"Mambo", test::mambo(), "Mambo_P", test::mambo_p()}});
+    FootplanOptions o;
+    o.stance_ratio = 1.0;
+    CHECK_THROWS_WITH_AS(make_footplans(plan, steady(120, 8), o), doctest::Contains("stance_ratio"), Error);
+    DancePlan bad = plan;
+    bad.source = "x.xml";
+    bad.beats[3].beat = 2;
+    bad.beats[3].line = 12;
+    CHECK_THROWS_WITH_AS(make_footplans(bad, steady(120, 8), {}), doctest::Contains("x.xml:12"), Error);
+}
