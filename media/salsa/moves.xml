@@ -6,6 +6,12 @@
   TurnRight's two Rot="-179" steps (beats 2-3; TurnRight_P beats 6-7) add up to one full
   spin, the sign choosing the clockwise direction: intended, not a slip. Pasito_P's beat 3
   <Override X="20" Z="10" /> repeats the default size: redundant, harmless, kept.
+  Fixed: Cumbia beats 2 and 6 and Cumbia_P beats 2 and 6. As printed, their Dir signs
+  (Cumbia: (1,-1) and (1,1)) put the weight-change step on the wrong side of the foot that
+  just turned 90 degrees, so each Cumbia travelled 140 cm backwards and the partners, who
+  mirror each other, ended 280 cm further apart. With the signs flipped ((-1,1) and (-1,-1);
+  Cumbia_P mirrored) the replace step lands exactly where that foot stood, as a cumbia's
+  does, and the move returns to neutral like Mambo and Rumba.
 -->
 <MoveDetails>
 <Leader Total="6">
@@ -51,7 +57,7 @@
 <Step Foot="0" DirX="-1" DirZ="-1" Rot="90" Beat="1">
 <Override X="35" Z="15" />
 </Step>
-<Step Foot="1" DirX="1" DirZ="-1" Rot="-90" Beat="2">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-90" Beat="2">
 <Override X="15" Z="35" />
 </Step>
 <Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="3">
@@ -61,7 +67,7 @@
 <Step Foot="1" DirX="-1" DirZ="1" Rot="-90" Beat="5">
 <Override X="35" Z="20" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="1" Rot="90" Beat="6">
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="90" Beat="6">
 <Override X="20" Z="35" />
 </Step>
 <Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
@@ -188,7 +194,7 @@
 <Override X="35" Z="15" />
 <IK Hand="Left" Target="Opposite" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="1" Rot="90" Beat="2">
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="90" Beat="2">
 <Override X="15" Z="35" />
 <IK Hand="Left" Target="Opposite" />
 </Step>
@@ -202,7 +208,7 @@
 <Override X="35" Z="20" />
 <IK Hand="Right" Target="Opposite" />
 </Step>
-<Step Foot="1" DirX="1" DirZ="-1" Rot="-90" Beat="6">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-90" Beat="6">
 <Override X="20" Z="35" />
 <IK Hand="Right" Target="Opposite" />
 </Step>
