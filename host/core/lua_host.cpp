@@ -3,10 +3,13 @@
 
 #include <lua.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <string>
 
+#include "duet/files.h"
 #include "duet/host.h"
 #include "duet/luax.h"
 
@@ -106,6 +109,35 @@ int duet_log(lua_State* L) {
     return 0;
 }
 
+// duet.write_file(path, text): writes atomically (temp file + rename); refuses to overwrite an
+// input of this run.
+int duet_write_file(lua_State* L) {
+    return lua::guard(L, [&] {
+        std::string path = lua::check_string(L, 1);
+        std::string text = lua::check_string(L, 2);
+        write_file_atomic(path, text);
+        return 0;
+    });
+}
+
+// duet.make_dirs(path): creates a folder and its parents (nothing if it exists).
+int duet_make_dirs(lua_State* L) {
+    return lua::guard(L, [&] {
+        std::string path = lua::check_string(L, 1);
+        std::error_code ec;
+        std::filesystem::create_directories(path, ec);
+        if (ec) throw Error(path + ": cannot create the folder: " + ec.message());
+        return 0;
+    });
+}
+
+// duet.now(): seconds on a monotonic clock, for timing stages and estimating what is left.
+int duet_now(lua_State* L) {
+    auto t = std::chrono::steady_clock::now().time_since_epoch();
+    lua_pushnumber(L, std::chrono::duration<double>(t).count());
+    return 1;
+}
+
 void extend_package_path(lua_State* L) {
     std::string lua_dir = Host::share_dir() + "/lua";
     lua_getglobal(L, "package");
@@ -136,7 +168,9 @@ lua_State* open_lua_state(Host& host) {
     lua_pushlightuserdata(L, &host);
     lua_setfield(L, LUA_REGISTRYINDEX, HOST_KEY);
     extend_package_path(L);
-    static const luaL_Reg functions[] = {{"plugins", duet_plugins}, {"log", duet_log}, {nullptr, nullptr}};
+    static const luaL_Reg functions[] = {{"plugins", duet_plugins},     {"log", duet_log},
+                                         {"write_file", duet_write_file}, {"make_dirs", duet_make_dirs},
+                                         {"now", duet_now},               {nullptr, nullptr}};
     luaL_newlib(L, functions);
 #ifdef DUET_VERSION
     lua_pushstring(L, DUET_VERSION);
