@@ -146,9 +146,10 @@ RenderResult render(const Couple& c, const RenderOptions& o) {
         if (o.progress && (now - last_report > std::chrono::seconds(2) || i + 1 == n)) {
             last_report = now;
             double el = std::chrono::duration<double>(now - start).count();
+            double rate = (i + 1) / std::max(1e-9, el);
             char line[160];
-            std::snprintf(line, sizeof line, "viewer: frame %d/%d (%.0f%%), %.1f frames/s, %.0f s", i + 1, n,
-                          100.0 * (i + 1) / n, (i + 1) / std::max(1e-9, el), el);
+            std::snprintf(line, sizeof line, "viewer: frame %d/%d (%.0f%%), %.1f frames/s, %.0f s, about %.0f s left",
+                          i + 1, n, 100.0 * (i + 1) / n, rate, el, (n - i - 1) / std::max(1e-9, rate));
             o.progress(line);
         }
     }
