@@ -108,6 +108,17 @@ double beat_quarters(const BeatUnit& unit, const Meter& m) {
 
 void build_beats(const MidiFile& file, const SongOptions& options, double end_quarter, Song& song) {
     const double seconds_per_tick = file.ppq ? 0.0 : 1.0 / (song.smpte_fps * file.ticks_per_frame);
+    // Count the beats first: a tiny file can declare an end millions of beats away, and the
+    // limit must refuse it before the grid takes the memory.
+    double beat_count = 0;
+    for (size_t i = 0; i < song.meters.size(); ++i) {
+        const double from = tick_quarter(file, song, song.meters[i].tick);
+        const double to = i + 1 < song.meters.size() ? tick_quarter(file, song, song.meters[i + 1].tick) : end_quarter;
+        beat_count += std::max(0.0, (to - from) / beat_quarters(options.beat, song.meters[i]));
+    }
+    if (beat_count > double(options.max_beats) + 1)
+        throw Error(file.path + ": more than " + std::to_string(options.max_beats) +
+                    " beats (the song is too long for the beat grid's limit)");
     int bar_number = 0;
     for (size_t i = 0; i < song.meters.size(); ++i) {
         const Meter& m = song.meters[i];
