@@ -58,7 +58,9 @@ Rigid2D align_step(const FootPlacement& es, const FootPlacement& e0, const FootP
 }
 
 double warp_time(const double p[4], const double e[4], double t, double max_stretch) {
-    if (t <= p[0]) return e[0];
+    // Strictly before: at t == p[0] a step whose stance and swing have no length (the song's
+    // first beat) has already touched down, and the segments below say so.
+    if (t < p[0]) return e[0];
     if (t >= p[3]) return e[3];
     // Stance before: hold the example's first frame for what is beyond the stretch limit.
     if (t < p[1]) {
