@@ -125,6 +125,7 @@ TEST_CASE("BVH: every broken file gives its expected message with the line numbe
         std::string expected = read_file(fs::path(e.path()).replace_extension(".expected").string());
         while (!expected.empty() && (expected.back() == '\n' || expected.back() == '\r')) expected.pop_back();
         CAPTURE(e.path().string());
+        if (expected.rfind("error: ", 0) == 0) expected = expected.substr(7);  // the bad-input convention
         CHECK_THROWS_WITH_AS(read_bvh(e.path().string()), doctest::Contains(expected.c_str()), Error);
         ++checked;
     }
