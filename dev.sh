@@ -10,7 +10,7 @@ cd "$(dirname "$0")"
 # "Dependencies".
 PACKAGES=(
   build-essential cmake pkg-config git
-  liblua5.4-dev libtinyxml2-dev libglm-dev libeigen3-dev libedit-dev doctest-dev libbenchmark-dev
+  liblua5.4-dev libtinyxml2-dev libglm-dev libedit-dev doctest-dev libbenchmark-dev
   libglfw3-dev libgl-dev libgl1-mesa-dri libegl-dev libimgui-dev libstb-dev libpng-dev
   libsndfile1-dev libfluidsynth-dev fluidsynth fluid-soundfont-gm
   ffmpeg xvfb xauth

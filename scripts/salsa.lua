@@ -1,10 +1,38 @@
--- scripts/salsa.lua: the main job. Until every stage has landed, it loads each plug-in and
--- reports what it found (a smoke run), so that the registry is exercised end to end.
-local out = "out"
-for i = 1, #arg do
-  if arg[i] == "--out" then out = arg[i + 1] end
-end
-for _, name in ipairs { "midi", "danceplan", "stepspace", "ik", "viewer" } do
-  local ok, module = pcall(require, name)
-  print(string.format("%-10s %s", name, ok and "loaded" or ("FAILED: " .. tostring(module))))
-end
+-- scripts/salsa.lua: the main job — from a song to a finished duet.
+--
+--   duet scripts/salsa.lua [--song F] [--rules F] [--moves F] [--seed N] [--mocap DIR]
+--                          [--out DIR] [--view] [--no-video]
+--
+-- Loads the song, generates the danceplan, writes out/danceplan.xml and its chart, converts it
+-- to footplans, synthesizes both dancers (from the built-in example steps, or the BVH clips in
+-- --mocap), joins their hands, writes out/leader.bvh and out/partner.bvh, renders out/duet.mp4
+-- with the music (or opens the window with --view), and writes out/report.md.
+-- A missing input or an unknown option: a message, exit status 2, nothing written.
+local options = require "duet.options"
+local pipeline = require "duet.pipeline"
+local report = require "duet.report"
+
+local d = pipeline.defaults()
+local specs = {
+  { "song", d.song, "the song (MIDI, or WAV/FLAC/OGG/MP3)" },
+  { "rules", d.rules, "the rules file" },
+  { "moves", d.moves, "the moves file" },
+  { "seed", d.seed, "random seed of the danceplan", type = "integer" },
+  { "mocap", nil, "a folder of BVH clips to take the example steps from", type = "string" },
+  { "out", d.out, "the folder for the results" },
+  { "view", false, "open the window instead of rendering the video" },
+  { "video", true, "render out/duet.mp4 (--no-video skips it)" },
+}
+
+options.main(arg, specs, "scripts/salsa.lua", function(opts)
+  for k, v in pairs(d) do
+    if opts[k] == nil then opts[k] = v end
+  end
+  local problems = pipeline.check_inputs(opts)
+  if #problems > 0 then
+    io.stderr:write("duet: ", table.concat(problems, "\nduet: "), "\n")
+    os.exit(2, true)
+  end
+  local results = pipeline.run(opts)
+  print(report.summary(results))
+end)

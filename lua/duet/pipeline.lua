@@ -1,0 +1,215 @@
+-- duet.pipeline: the main job's stages as plain functions, for scripts to reuse.
+--
+--   local pipeline = require "duet.pipeline"
+--   local song = pipeline.load_song "media/songs/salsa.mid"
+--   local plan = pipeline.plan { song = song, seed = 7 }
+--   local fl, fp = pipeline.footplans(plan, song)
+--   local leader, partner = pipeline.synthesize(fl, fp, pipeline.database())
+--   pipeline.join_hands(leader, partner, plan)
+--
+-- pipeline.run(options) does all of it and writes the outputs (see scripts/salsa.lua).
+-- Each stage takes plain values and returns plain values; none keeps state between calls.
+local M = {}
+
+-- The defaults of the main job, with the built-in media relative to the working folder (or,
+-- when that has no media/, to the installed share/duet folder).
+function M.defaults()
+  local root = "."
+  local f = io.open("media/songs/salsa.mid", "rb")
+  if f then f:close() else root = duet.share_dir end
+  return {
+    song = root .. "/media/songs/salsa.mid",
+    rules = root .. "/media/salsa/rules.xml",
+    moves = root .. "/media/salsa/moves.xml",
+    seed = 7,
+    mocap = nil,          -- a folder of BVH clips; nil for the built-in example steps
+    out = "out",
+    fps = 60,             -- synthesis frame rate
+    video_fps = 30,
+    size = { 1280, 720 },
+    distance = 70,        -- cm between the partners at the start
+    stance_ratio = 0.5,
+    blend = 0.2,          -- hand IK blend window (s)
+    video = true,
+    view = false,
+  }
+end
+
+local function exists(path)
+  local f = io.open(path, "rb")
+  if f then f:close() return true end
+  return false
+end
+
+-- Checks that every input named by `opts` exists before anything is written; returns a list
+-- of problems (empty when all is well).
+function M.check_inputs(opts)
+  local problems = {}
+  for _, key in ipairs { "song", "rules", "moves" } do
+    if not exists(opts[key]) then
+      problems[#problems + 1] = ("--%s %s: no such file"):format(key, opts[key])
+    end
+  end
+  if opts.mocap and #M.mocap_files(opts.mocap) == 0 then
+    problems[#problems + 1] = ("--mocap %s: no .bvh files there"):format(opts.mocap)
+  end
+  return problems
+end
+
+-- The .bvh files of a folder, sorted (so the database, and the result, never depend on the
+-- order the file system lists them in).
+function M.mocap_files(dir)
+  local files = {}
+  local p = io.popen(('ls -1 "%s" 2>/dev/null'):format(dir:gsub('"', '\\"')))
+  if not p then return files end
+  for name in p:lines() do
+    if name:lower():match("%.bvh$") then files[#files + 1] = dir .. "/" .. name end
+  end
+  p:close()
+  table.sort(files)
+  return files
+end
+
+function M.load_song(path, options)
+  return require("midi").load(path, options)
+end
+
+-- The danceplan: { song=, rules= (path or duet.Rules), moves= (path or duet.Moves), seed=, ... }
+-- Any other danceplan.generate option passes through.
+function M.plan(opts)
+  local danceplan = require "danceplan"
+  local o = {}
+  for k, v in pairs(opts) do o[k] = v end
+  if type(o.rules) == "string" then o.rules = danceplan.load_rules(o.rules) end
+  if type(o.moves) == "string" then o.moves = danceplan.load_moves(o.moves) end
+  return danceplan.generate(o), o.rules, o.moves
+end
+
+function M.footplans(plan, song, opts)
+  opts = opts or {}
+  return require("stepspace").footplans(plan, song,
+    { distance = opts.distance or 70, stance_ratio = opts.stance_ratio or 0.5 })
+end
+
+-- The step database: the BVH clips of `mocap_dir`, or the built-in example steps.
+function M.database(mocap_dir)
+  local stepspace = require "stepspace"
+  if mocap_dir then return stepspace.database(M.mocap_files(mocap_dir)) end
+  return stepspace.database()
+end
+
+function M.synthesize(fl, fp, db, opts)
+  opts = opts or {}
+  local stepspace = require "stepspace"
+  local leader, leader_report = stepspace.synthesize(fl, db, { fps = opts.fps or 60, role = "leader" })
+  local partner, partner_report = stepspace.synthesize(fp, db, { fps = opts.fps or 60, role = "partner" })
+  return leader, partner, { leader = leader_report, partner = partner_report }
+end
+
+function M.join_hands(leader, partner, plan, opts)
+  opts = opts or {}
+  return require("ik").hands { leader = leader, partner = partner, plan = plan, blend = opts.blend or 0.2 }
+end
+
+function M.evaluate(leader, partner, fl, fp, song)
+  return require("stepspace").evaluate { leader = leader, partner = partner, footplans = { fl, fp }, song = song }
+end
+
+-- Runs one stage, printing its name and how long it took.
+local function stage(log, name, fn)
+  local t0 = duet.now()
+  log(("%-28s"):format(name .. " ..."))
+  local results = table.pack(fn())
+  log((" %.2f s\n"):format(duet.now() - t0))
+  return table.unpack(results, 1, results.n)
+end
+
+-- The whole job: opts as from M.defaults(); `log` writes progress (default: standard output).
+-- Returns a table of everything it made and the paths it wrote.
+function M.run(opts, log)
+  log = log or function(s) io.stdout:write(s) io.stdout:flush() end
+  local r = { options = opts, files = {}, started = duet.now() }
+  local out = opts.out
+  local function path(name) return out .. "/" .. name end
+
+  r.song = stage(log, "song", function() return M.load_song(opts.song) end)
+  r.plan, r.rules, r.moves = stage(log, "danceplan", function()
+    return M.plan { song = r.song, rules = opts.rules, moves = opts.moves, seed = opts.seed }
+  end)
+  r.check = r.plan:check(r.rules, r.moves)
+  duet.make_dirs(out)
+  stage(log, "danceplan.xml, chart", function()
+    r.plan:save(path "danceplan.xml")
+    require("viewer").chart(r.plan, path "danceplan.svg")
+    require("viewer").chart(r.plan, path "danceplan.png")
+  end)
+  r.files[#r.files + 1] = path "danceplan.xml"
+  r.files[#r.files + 1] = path "danceplan.svg"
+  r.files[#r.files + 1] = path "danceplan.png"
+
+  r.fl, r.fp, r.drifts = stage(log, "footplans", function()
+    return M.footplans(r.plan, r.song, opts)
+  end)
+  r.fl:save(path "leader.footplan.csv")
+  r.fp:save(path "partner.footplan.csv")
+  r.files[#r.files + 1] = path "leader.footplan.csv"
+  r.files[#r.files + 1] = path "partner.footplan.csv"
+
+  r.db = stage(log, opts.mocap and "step database (mocap)" or "step database (built-in)", function()
+    return M.database(opts.mocap)
+  end)
+  r.leader, r.partner, r.synthesis = stage(log, "synthesis", function()
+    return M.synthesize(r.fl, r.fp, r.db, opts)
+  end)
+  stage(log, "hands", function() return M.join_hands(r.leader, r.partner, r.plan, opts) end)
+  r.popping = {}
+  for _, who in ipairs { "leader", "partner" } do
+    r.popping[who] = require("ik").popping { motion = r[who], leader = r.leader, partner = r.partner, plan = r.plan,
+                                             blend = opts.blend }
+  end
+  r.leader:save_bvh(path "leader.bvh")
+  r.partner:save_bvh(path "partner.bvh")
+  r.files[#r.files + 1] = path "leader.bvh"
+  r.files[#r.files + 1] = path "partner.bvh"
+
+  r.evaluation = stage(log, "evaluation", function()
+    return M.evaluate(r.leader, r.partner, r.fl, r.fp, r.song)
+  end)
+
+  local viewer = require "viewer"
+  local couple = { leader = r.leader, partner = r.partner, plan = r.plan, song = r.song, footplans = { r.fl, r.fp } }
+  -- A frame for the report: the first beat of the montuno when the song has one, else a third in.
+  local frame_time = r.song.duration / 3
+  for _, s in ipairs(r.song:sections()) do
+    if s.name:lower():find("montuno") then frame_time = s.time + 2 end
+  end
+  stage(log, "report frame", function()
+    local o = { path = path "duet.png", time = frame_time, size = opts.size }
+    for k, v in pairs(couple) do o[k] = v end
+    viewer.snapshot(o)
+  end)
+  r.frame_time = frame_time
+  r.files[#r.files + 1] = path "duet.png"
+
+  if opts.view then
+    local o = {}
+    for k, v in pairs(couple) do o[k] = v end
+    viewer.show(o)
+  elseif opts.video then
+    log("video (" .. path "duet.mp4" .. ")\n")
+    local o = { video = path "duet.mp4", fps = opts.video_fps, size = opts.size }
+    for k, v in pairs(couple) do o[k] = v end
+    local t0 = duet.now()
+    r.video = viewer.render(o)
+    r.video_seconds = duet.now() - t0
+    r.files[#r.files + 1] = path "duet.mp4"
+  end
+
+  local report = require "duet.report"
+  duet.write_file(path "report.md", report.markdown(r))
+  r.files[#r.files + 1] = path "report.md"
+  r.seconds = duet.now() - r.started
+  return r
+end
+
+return M
