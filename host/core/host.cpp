@@ -89,8 +89,10 @@ Host::~Host() {
     L_ = nullptr;
     for (auto it = init_order_.rbegin(); it != init_order_.rend(); ++it)
         if ((*it)->entry && (*it)->entry->deinit) (*it)->entry->deinit();
-    for (auto& record : plugins_)
-        if (record.handle) dlclose(record.handle);
+    // The plug-in libraries stay mapped until the process ends, as most hosts do: the
+    // libraries they pulled in (libfluidsynth's libgomp, Mesa) keep globals that outlive any
+    // deinit, and LeakSanitizer, which runs at exit, needs them mapped to see those roots and
+    // to name the frames of a real leak.
     if (g_current == this) g_current = nullptr;
 }
 
