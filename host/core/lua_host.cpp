@@ -147,15 +147,16 @@ void extend_package_path(lua_State* L) {
     path = lua_dir + "/?.lua;" + lua_dir + "/?/init.lua;" + path;
     lua_pushlstring(L, path.data(), path.size());
     lua_setfield(L, -2, "path");
-    // The plug-in searcher goes right after the preload searcher.
+    // The plug-in searcher goes after the preload and Lua-file searchers, so that a pure-Lua
+    // module (require "duet.options") never makes the host look through the plug-in folders.
     lua_getfield(L, -1, "searchers");
     lua_Integer n = luaL_len(L, -1);
-    for (lua_Integer i = n; i >= 2; --i) {
+    for (lua_Integer i = n; i >= 3; --i) {
         lua_rawgeti(L, -1, i);
         lua_rawseti(L, -2, i + 1);
     }
     lua_pushcfunction(L, plugin_searcher);
-    lua_rawseti(L, -2, 2);
+    lua_rawseti(L, -2, 3);
     lua_pop(L, 2);
 }
 
