@@ -12,6 +12,12 @@
 #include <cstdlib>
 #include <cstring>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define DUET_PIN_GL_DRIVER 1
+#include <dlfcn.h>
+#include <link.h>
+#endif
+
 namespace duet::viewer {
 
 std::string gl_renderer() {
@@ -23,6 +29,21 @@ std::string gl_renderer() {
 }
 
 namespace {
+
+// Under AddressSanitizer, keep Mesa's DRI driver mapped: eglTerminate and the last GLX context
+// dlclose it, and LeakSanitizer then reports the driver's still-referenced globals as leaks
+// from an "<unknown module>". RTLD_NOLOAD | RTLD_NODELETE pins a library already loaded.
+void pin_gl_driver() {
+#if DUET_PIN_GL_DRIVER
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, size_t, void*) {
+            if (info->dlpi_name && std::strstr(info->dlpi_name, "_dri.so"))
+                dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+            return 0;
+        },
+        nullptr);
+#endif
+}
 
 class EglContext : public GlContext {
 public:
@@ -73,6 +94,7 @@ std::unique_ptr<GlContext> try_egl(std::string& why) {
         why = "EGL: cannot make a surfaceless context current";
         return nullptr;
     }
+    pin_gl_driver();
     return ctx;
 }
 
@@ -126,6 +148,7 @@ std::unique_ptr<GlContext> try_glfw(int w, int h, const std::string& title, bool
         return nullptr;
     }
     glfwMakeContextCurrent(ctx->win);
+    pin_gl_driver();
     return ctx;
 }
 
