@@ -1,14 +1,20 @@
 # The viewer plug-in: window (GLFW + Dear ImGui), headless frames and video (EGL or a hidden
-# GLFW window, ffmpeg), the song's audio (FluidSynth) and the danceplan chart (SVG, PNG).
+# GLFW window, ffmpeg), the song's audio (FluidSynth, libsndfile) and the danceplan chart (SVG, PNG).
 pkg_check_modules(VIEWER_DEPS REQUIRED IMPORTED_TARGET glfw3 opengl egl libpng fluidsynth)
 # Debian's libimgui-dev: a static, position-independent libimgui.a holding the core and the
 # backends (imgui_impl_glfw, imgui_impl_opengl3); its imgui.pc requires stb (libstb-dev).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+# libsndfile decodes songs that came from audio files, to play them in the window. The midi
+# plug-in's audio core defines the same target in its own folder; imported targets are local
+# to a folder, so the guard only avoids a second lookup when both are in this scope.
+if(NOT TARGET PkgConfig::SNDFILE)
+  pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+endif()
 
 add_library(duet_viewer_core STATIC
-  audio.cpp camera.cpp chart.cpp context.cpp couple.cpp encoder.cpp font.cpp footprints.cpp
+  audio.cpp audio_file.cpp camera.cpp chart.cpp context.cpp couple.cpp encoder.cpp font.cpp footprints.cpp
   image.cpp mannequin.cpp drawing.cpp render.cpp renderer.cpp scene.cpp window.cpp panel.cpp)
-target_link_libraries(duet_viewer_core PUBLIC libduet PkgConfig::VIEWER_DEPS PkgConfig::IMGUI)
+target_link_libraries(duet_viewer_core PUBLIC libduet PkgConfig::VIEWER_DEPS PkgConfig::IMGUI PkgConfig::SNDFILE)
 target_include_directories(duet_viewer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 duet_add_plugin(viewer SOURCES plugin.cpp wrap_viewer.cpp LIBS duet_viewer_core)

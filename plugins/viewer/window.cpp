@@ -2,6 +2,7 @@
 #include "window.h"
 
 #include "audio.h"
+#include "audio_file.h"
 #include "camera.h"
 #include "context.h"
 #include "gl.h"
@@ -132,13 +133,19 @@ void show(Couple couple, const ShowOptions& o) {
     s.imgui = &panel;
     s.say(context->describe());
 
+    // The song's sound: a MIDI file through the soundfont, or the audio file it was tracked from.
     std::unique_ptr<MidiPlayer> music;
-    if (o.music && s.couple.song && s.couple.song->source == "midi" && std::filesystem::exists(s.couple.song->path)) {
+    std::unique_ptr<AudioFilePlayer> recording;
+    const bool have_file = s.couple.song && std::filesystem::exists(s.couple.song->path);
+    if (o.music && have_file && s.couple.song->source == "midi") {
         music = std::make_unique<MidiPlayer>(s.couple.song->path, o.soundfont.empty() ? default_soundfont() : o.soundfont,
                                              s.couple.song->ppq);
         s.panel.audio = music->status();
+    } else if (o.music && have_file && s.couple.song->source == "audio") {
+        recording = std::make_unique<AudioFilePlayer>(s.couple.song->path);
+        s.panel.audio = recording->status();
     } else {
-        s.panel.audio = s.couple.song ? "no MIDI file for the song: silent" : "no song: silent";
+        s.panel.audio = s.couple.song ? "no MIDI or audio file for the song: silent" : "no song: silent";
     }
     s.say(s.panel.audio);  // said once; the viewer then runs silent if it is
 
@@ -163,6 +170,15 @@ void show(Couple couple, const ShowOptions& o) {
                 // The audio is the clock while it plays: follow it when the two drift apart.
                 double audio_t = s.couple.song->time_at_quarter(music->quarter());
                 if (std::abs(audio_t - s.t) > 0.15) s.t = audio_t;
+            }
+        } else if (recording && recording->audible()) {
+            if (s.seek) {
+                if (s.playing) recording->play_from(s.t, s.speed);
+                else recording->pause();
+                // The recording is not resampled: say so in the panel while the speed is not 1.
+                s.panel.audio = std::abs(s.speed - 1) < 1e-9 ? recording->status() : recording->status() + " (silent at this speed)";
+            } else if (s.playing && std::abs(recording->seconds() - s.t) > 0.15) {
+                s.t = recording->seconds();  // the audio is the clock here too
             }
         }
         s.seek = false;
@@ -209,6 +225,7 @@ void show(Couple couple, const ShowOptions& o) {
         if (closing) glfwSetWindowShouldClose(win, GLFW_TRUE);
     }
     if (music) music->pause();
+    if (recording) recording->pause();
 }
 
 } // namespace duet::viewer

@@ -1,6 +1,6 @@
-# viewer_tests: the Lua-free domain code (footprints, scene, chart, PNG, ffmpeg arguments).
+# viewer_tests: the Lua-free domain code (footprints, scene, chart, PNG, ffmpeg arguments, audio files).
 duet_add_test(viewer_tests
-  SOURCES test_footprints.cpp test_scene.cpp test_image.cpp
+  SOURCES test_footprints.cpp test_scene.cpp test_image.cpp test_audio_file.cpp
   LIBS duet_viewer_core)
 
 # viewer_gl_tests: rendering checked by pixels, frames and video, under Xvfb (xvfb-run -a) so
