@@ -1,6 +1,9 @@
 # The viewer plug-in: window (GLFW + Dear ImGui), headless frames and video (EGL or a hidden
 # GLFW window, ffmpeg), the song's audio (FluidSynth, libsndfile) and the danceplan chart (SVG, PNG).
-pkg_check_modules(VIEWER_DEPS REQUIRED IMPORTED_TARGET glfw3 opengl egl libpng fluidsynth)
+pkg_check_modules(VIEWER_DEPS REQUIRED IMPORTED_TARGET glfw3 opengl egl libpng)
+# FluidSynth: its headers only. The library is opened on the first sound (fluidsynth_loader.cpp),
+# since loading it and its ~70 dependencies took most of duet's start-up.
+pkg_check_modules(FLUIDSYNTH REQUIRED fluidsynth)
 # Debian's libimgui-dev: a static, position-independent libimgui.a holding the core and the
 # backends (imgui_impl_glfw, imgui_impl_opengl3); its imgui.pc requires stb (libstb-dev).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
@@ -13,8 +16,9 @@ endif()
 
 add_library(duet_viewer_core STATIC
   audio.cpp audio_file.cpp camera.cpp chart.cpp context.cpp couple.cpp encoder.cpp font.cpp footprints.cpp
-  image.cpp mannequin.cpp drawing.cpp render.cpp renderer.cpp scene.cpp window.cpp panel.cpp)
+  image.cpp mannequin.cpp drawing.cpp render.cpp renderer.cpp scene.cpp window.cpp panel.cpp fluidsynth_loader.cpp)
 target_link_libraries(duet_viewer_core PUBLIC libduet PkgConfig::VIEWER_DEPS PkgConfig::IMGUI PkgConfig::SNDFILE)
-target_include_directories(duet_viewer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(duet_viewer_core PUBLIC ${CMAKE_DL_LIBS})
+target_include_directories(duet_viewer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${FLUIDSYNTH_INCLUDE_DIRS})
 
 duet_add_plugin(viewer SOURCES plugin.cpp wrap_viewer.cpp LIBS duet_viewer_core)
