@@ -161,7 +161,7 @@ function M.run(opts, log)
   r.leader, r.partner, r.synthesis = stage(log, "synthesis", function()
     return M.synthesize(r.fl, r.fp, r.db, opts)
   end)
-  stage(log, "hands", function() return M.join_hands(r.leader, r.partner, r.plan, opts) end)
+  r.hands = select(3, stage(log, "hands", function() return M.join_hands(r.leader, r.partner, r.plan, opts) end))
   r.popping = {}
   for _, who in ipairs { "leader", "partner" } do
     r.popping[who] = require("ik").popping { motion = r[who], leader = r.leader, partner = r.partner, plan = r.plan,

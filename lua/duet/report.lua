@@ -107,6 +107,11 @@ function M.markdown(r)
   w(("Couple: trunks never closer than %s cm, legs %s cm; hip to hip median %s cm (5th percentile %s, min %s, max %s); facing each other %s%% of frames.")
     :format(fmt(c.trunk_min_cm, "%.1f"), fmt(c.legs_min_cm, "%.1f"), fmt(c.hip_median_cm, "%.1f"), fmt(c.hip_p5_cm, "%.1f"),
       fmt(c.hip_min_cm, "%.1f"), fmt(c.hip_max_cm, "%.1f"), fmt(c.facing_fraction and 100 * c.facing_fraction, "%.0f")))
+  if r.hands then
+    w()
+    w(("Hands: %d arm solves over %d frames (%d short of their target); joined wrists at most %.2f cm apart while IK is fully on.")
+      :format(r.hands.solved_arms or 0, r.hands.frames or 0, r.hands.short_of_target or 0, r.hands.worst_joined_gap or 0))
+  end
   if r.popping then
     w()
     for _, who in ipairs { "leader", "partner" } do

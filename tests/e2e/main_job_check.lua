@@ -46,6 +46,11 @@ end
 -- (Synthesis is re-run from the saved plan with the default built-in steps; fast.)
 if flag ~= "--mocap" then
   local pipeline = require "duet.pipeline"
+  -- Joined hands: while a pair's IK is fully on, the wrists are within 1 cm.
+  local l1, p1 = pipeline.synthesize(fl, fp, pipeline.database())
+  local _, _, hands = ik.hands { leader = l1, partner = p1, plan = plan }
+  assert(hands.solved_arms > 0 and hands.worst_joined_gap <= 1,
+    ("joined wrists %.2f cm apart while IK is fully on"):format(hands.worst_joined_gap))
   local l2, p2 = pipeline.synthesize(fl, fp, pipeline.database())
   ik.hands { leader = l2, partner = p2, plan = plan, blend = 0 }
   local popped = false
