@@ -16,15 +16,14 @@ std::string default_soundfont() {
     return std::filesystem::exists(debian) ? debian : "";
 }
 
-namespace {
-
-// FluidSynth prints its own warnings to stderr; the viewer reports failures itself.
 void quiet_fluidsynth() {
     static bool done = false;
     if (done) return;
     done = true;
     for (int level : {FLUID_PANIC, FLUID_ERR, FLUID_WARN, FLUID_INFO, FLUID_DBG}) fluid_set_log_function(level, nullptr, nullptr);
 }
+
+namespace {
 
 struct Synth {
     fluid_settings_t* settings = nullptr;

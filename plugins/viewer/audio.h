@@ -10,6 +10,10 @@ namespace duet::viewer {
 // The soundfont to use: $DUET_SOUNDFONT, else /usr/share/sounds/sf2/FluidR3_GM.sf2; "" if neither exists.
 std::string default_soundfont();
 
+// Turns FluidSynth's own logging off (once): it prints to stderr, and the viewer reports
+// failures itself.
+void quiet_fluidsynth();
+
 // Renders a MIDI file to a 44.1 kHz float WAV at `wav_path` (written in place: callers pass a
 // temporary name). Throws duet::Error naming the file that failed.
 void render_midi_to_wav(const std::string& midi_path, const std::string& soundfont, const std::string& wav_path);

@@ -1,6 +1,8 @@
 // audio_file.cpp: libsndfile decoding, and FluidSynth's audio driver fed from the decoded samples.
 #include "audio_file.h"
 
+#include "audio.h"
+
 #include "duet/error.h"
 
 #include <fluidsynth.h>
@@ -97,8 +99,7 @@ AudioFilePlayer::AudioFilePlayer(const std::string& path) : impl_(std::make_uniq
     Impl& p = *impl_;
     try {
         p.audio = decode_audio_file(path);
-        // FluidSynth's own warnings go to stderr; this player reports failure in status() instead.
-        for (int level : {FLUID_PANIC, FLUID_ERR, FLUID_WARN, FLUID_INFO, FLUID_DBG}) fluid_set_log_function(level, nullptr, nullptr);
+        quiet_fluidsynth();  // this player reports failure in status() instead
         p.settings = new_fluid_settings();
         if (!p.settings) throw Error("viewer: cannot create FluidSynth settings");
         if (fluid_settings_setnum(p.settings, "synth.sample-rate", double(p.audio.rate)) != FLUID_OK)
