@@ -138,18 +138,19 @@ function M.run(opts, log)
   end)
   r.check = r.plan:check(r.rules, r.moves)
   duet.make_dirs(out)
+  r.fl, r.fp, r.drifts = stage(log, "footplans", function()
+    return M.footplans(r.plan, r.song, opts)
+  end)
+  -- The chart draws the footplans' footprints: stepspace's conversion is the authoritative one
+  -- (the viewer's own, for a plan alone, knows nothing of drift correction).
   stage(log, "danceplan.xml, chart", function()
     r.plan:save(path "danceplan.xml")
-    require("viewer").chart(r.plan, path "danceplan.svg")
-    require("viewer").chart(r.plan, path "danceplan.png")
+    require("viewer").chart(r.plan, path "danceplan.svg", { r.fl, r.fp })
+    require("viewer").chart(r.plan, path "danceplan.png", { r.fl, r.fp })
   end)
   r.files[#r.files + 1] = path "danceplan.xml"
   r.files[#r.files + 1] = path "danceplan.svg"
   r.files[#r.files + 1] = path "danceplan.png"
-
-  r.fl, r.fp, r.drifts = stage(log, "footplans", function()
-    return M.footplans(r.plan, r.song, opts)
-  end)
   r.fl:save(path "leader.footplan.csv")
   r.fp:save(path "partner.footplan.csv")
   r.files[#r.files + 1] = path "leader.footplan.csv"
