@@ -8,3 +8,11 @@ set_tests_properties(e2e.out_of_tree_plugin PROPERTIES LABELS no-sanitizer)
 add_test(NAME e2e.main_job
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/main_job.sh $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR} ${DUET_SHARED_DIR})
 set_tests_properties(e2e.main_job PROPERTIES LABELS "no-sanitizer;long" TIMEOUT 1500)
+
+# The main job's outputs byte for byte against tests/e2e/golden.sha256 (seeds 3, 7 and 11): with
+# the built-in steps, and with the CMU clips (skipped when ../shared/mocap is absent).
+foreach(mode builtin mocap)
+  add_test(NAME e2e.golden_${mode}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR} ${DUET_SHARED_DIR} ${mode})
+  set_tests_properties(e2e.golden_${mode} PROPERTIES LABELS no-sanitizer SKIP_RETURN_CODE 77 TIMEOUT 600)
+endforeach()
