@@ -3,7 +3,7 @@
 --   build/bin/duet media/steps/make_steps.lua [output folder]     (default: media/steps)
 --
 -- The clips are the leader moves of the salsa moves file (Mambo, Rumba, Cumbia, Diagonal, Pasito,
--- TurnRight) danced by stepspace's procedural model (plugins/stepspace/procedural_steps.cpp) on
+-- TurnRight) danced by stepspace's procedural model (plugins/stepspace/motion/procedural_steps.cpp) on
 -- a skeleton with the CMU joint names and channel layout, 30 fps. Two decimals keep the files
 -- small (about 55 KB each) and world positions within 0.02 cm. Deterministic: running it again
 -- writes the same bytes.

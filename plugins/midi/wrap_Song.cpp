@@ -13,9 +13,7 @@
 #include <cctype>
 #include <cstring>
 
-#ifdef DUET_HAVE_AUDIO
 #include "audio_song.h"
-#endif
 
 namespace duet::midi {
 
@@ -205,7 +203,6 @@ int midi_load(lua_State* L) {
         std::string path = lua::check_string(L, 1);
         const bool has_options = !lua_isnoneornil(L, 2);
         if (is_audio_path(path)) {
-#ifdef DUET_HAVE_AUDIO
             AudioOptions audio;
             if (has_options) {
                 lua::Options o(L, 2, "midi.load", {"min_bpm", "max_bpm", "beats_per_bar", "follow_tempo"});
@@ -216,9 +213,6 @@ int midi_load(lua_State* L) {
             }
             push_song(L, std::make_shared<Song>(load_audio_song(path, audio)));
             return 1;
-#else
-            throw Error(path + ": audio files need the audio beat tracker, which this build of the midi plug-in lacks");
-#endif
         }
         SongOptions options;
         if (has_options) {

@@ -1,18 +1,17 @@
-# stepspace: motion files, footstep detection, the step database and (later) synthesis.
-# Domain code goes into duet_stepspace_core (add new .cpp files to the list below); the
-# plug-in module holds only the entry and the Lua bindings.
+# stepspace: example steps from motion, and StepSpace synthesis from footplans (docs/architecture.md).
+#  - motion/: footstep detection, steps, the step database, the procedural built-in steps;
+#  - synthesis/: fitting and warping example steps onto a footplan, leg planting, evaluation,
+#    the footplan CSV file.
+# Domain code (both parts) goes into duet_stepspace_core; the plug-in module holds only the
+# entry (plugin.cpp) and the Lua bindings (wrap_*.cpp; wrap_stepspace.cpp holds the module table).
 find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 
 add_library(duet_stepspace_core STATIC
-  bvh.cpp
-  contacts.cpp
-  steps.cpp
-  step_database.cpp
-  procedural_steps.cpp
-  footplan_convert.cpp footplan_csv.cpp example_clip.cpp step_warp.cpp leg_plant.cpp synthesis.cpp evaluate.cpp
-)
+  motion/contacts.cpp motion/steps.cpp motion/step_database.cpp motion/example_clip.cpp motion/procedural_steps.cpp
+  synthesis/step_warp.cpp synthesis/leg_plant.cpp synthesis/synthesis.cpp synthesis/evaluate.cpp synthesis/footplan_csv.cpp)
 target_link_libraries(duet_stepspace_core PUBLIC libduet)
-target_include_directories(duet_stepspace_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GLM_INCLUDE_DIR})
+target_include_directories(duet_stepspace_core PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/motion ${CMAKE_CURRENT_SOURCE_DIR}/synthesis ${GLM_INCLUDE_DIR})
 
 duet_add_plugin(stepspace
   SOURCES plugin.cpp wrap_Motion.cpp wrap_StepDatabase.cpp wrap_Footplan.cpp wrap_synthesis.cpp

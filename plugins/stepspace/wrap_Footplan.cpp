@@ -11,7 +11,7 @@
 //                    start=, lift_off=, touch_down=, ["end"]= (seconds),
 //                    f0={x=, z=, yaw=}, f1=..., sup=... (cm, radians)}, ... }
 //   fp:start() -> {left={x=, z=, yaw=}, right=...}       (the feet at time 0)
-#include "footplan_convert.h"
+#include "duet/footplan_convert.h"
 #include "footplan_csv.h"
 
 #include "duet/danceplan.h"

@@ -7,7 +7,7 @@
 //   m:save_bvh(path [, {decimals=6}])
 //   m:contacts() -> { {foot="left"|"right", first=, last= (1-based frames), start=, stop= (s),
 //                      x=, y=, z=, yaw= (radians)}, ... }
-#include "bvh.h"
+#include "duet/bvh.h"
 #include "contacts.h"
 #include "procedural_steps.h"
 

@@ -5,7 +5,7 @@
 
 #include "test_support.h"
 
-#include "bvh.h"
+#include "duet/bvh.h"
 #include "step_database.h"
 
 #include "duet/files.h"

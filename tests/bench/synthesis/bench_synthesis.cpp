@@ -1,8 +1,8 @@
 // Synthesis of both dancers for a 3-minute song at 60 fps, on the built-in steps; the counter
 // "x_realtime" is song seconds per second of synthesis on one core (goal: at least 100).
 #include "evaluate.h"
-#include "footplan_convert.h"
-#include "plans.h"
+#include "duet/footplan_convert.h"
+#include "test_plans.h"
 #include "step_database.h"
 #include "synthesis.h"
 

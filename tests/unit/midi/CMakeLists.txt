@@ -1,3 +1,3 @@
-duet_add_test(midi_tests
-  SOURCES test_truth.cpp test_reader.cpp test_song.cpp test_writer.cpp test_corpus.cpp
-  LIBS duet_midi_core)
+# The midi plug-in's two parts (plugins/midi/midi, plugins/midi/audio).
+add_subdirectory(midi)
+add_subdirectory(audio)

@@ -16,7 +16,7 @@
 #include "rules.h"
 #endif
 #ifdef DUET_HAVE_BVH
-#include "bvh.h"
+#include "duet/bvh.h"
 #endif
 
 #include <filesystem>
@@ -64,7 +64,7 @@ Messages load_xml(const std::string& path) {
 
 #ifdef DUET_HAVE_BVH
 Messages load_bvh(const std::string& path) {
-    (void)stepspace::read_bvh(path);
+    (void)read_bvh(path);
     return {};  // the reader reports nothing but errors
 }
 #endif

@@ -18,7 +18,7 @@ namespace {
 
 // Files allowed to write directly, and why.
 const std::map<std::string, const char*> kAllowed = {
-    {"host/core/files.cpp", "write_file_atomic itself"},
+    {"host/model/files.cpp", "write_file_atomic itself"},
     {"plugins/viewer/render.cpp", "ffmpeg writes the video to a temporary file beside it, renamed into place when done"},
     {"plugins/viewer/encoder.cpp", "runs ffmpeg on that temporary file, with /dev/null opened as its standard output"},
 };

@@ -1,3 +1,3 @@
-duet_add_test(stepspace_tests
-  SOURCES test_bvh.cpp test_contacts.cpp test_steps.cpp test_step_database.cpp
-  LIBS duet_stepspace_core)
+# The stepspace plug-in's two parts (plugins/stepspace/motion, plugins/stepspace/synthesis).
+add_subdirectory(motion)
+add_subdirectory(synthesis)

@@ -41,10 +41,6 @@ struct Step {
     FootPlacement sup, f0, f1;
 };
 
-// The active foot's pose in the support foot's frame.
-FootPlacement relative_to(const FootPlacement& support, const FootPlacement& p);
-// The inverse: a pose given in the support's frame, back in the world.
-FootPlacement from_relative(const FootPlacement& support, const FootPlacement& local);
 FootPlacement placement_of(const Contact& c);
 
 struct StepExtraction {

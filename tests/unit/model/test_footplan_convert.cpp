@@ -1,8 +1,8 @@
 // Danceplan -> footplan conversion on hand-made plans.
 #include <doctest/doctest.h>
 
-#include "footplan_convert.h"
-#include "plans.h"
+#include "duet/footplan_convert.h"
+#include "test_plans.h"
 #include "steps.h"
 
 #include "duet/error.h"

@@ -1,6 +1,6 @@
 // BVH reader and writer (bvh.h). The hierarchy is read token by token with an explicit stack
 // (no recursion, so deep nesting cannot overflow); the frames line by line with from_chars.
-#include "bvh.h"
+#include "duet/bvh.h"
 
 #include "duet/error.h"
 #include "duet/files.h"
@@ -11,7 +11,7 @@
 #include <cmath>
 #include <cstring>
 
-namespace duet::stepspace {
+namespace duet {
 
 namespace {
 
@@ -445,4 +445,4 @@ std::string format_bvh(const Motion& motion, int decimals) {
 
 void write_bvh(const std::string& path, const Motion& motion, int decimals) { write_file_atomic(path, format_bvh(motion, decimals)); }
 
-} // namespace duet::stepspace
+} // namespace duet

@@ -58,4 +58,10 @@ struct Footplan {
     DancerFootplan partner;
 };
 
+// The active foot's placement in the support foot's frame (origin at the support, +X along
+// its heading, +Z to its right, yaw relative to its yaw): how a danceplan writes a step.
+FootPlacement relative_to(const FootPlacement& support, const FootPlacement& p);
+// The inverse: a placement given in the support's frame, back in the world.
+FootPlacement from_relative(const FootPlacement& support, const FootPlacement& local);
+
 } // namespace duet

@@ -4,7 +4,7 @@
 
 #include "test_support.h"
 
-#include "bvh.h"
+#include "duet/bvh.h"
 #include "contacts.h"
 #include "procedural_steps.h"
 

@@ -3,7 +3,7 @@
 
 #include "test_support.h"
 
-#include "bvh.h"
+#include "duet/bvh.h"
 #include "procedural_steps.h"
 
 #include "duet/error.h"

@@ -1,9 +1,9 @@
 // The footplan CSV file: written, read back, and bad files refused with the place named.
 #include <doctest/doctest.h>
 
-#include "footplan_convert.h"
+#include "duet/footplan_convert.h"
 #include "footplan_csv.h"
-#include "plans.h"
+#include "test_plans.h"
 #include "test_support.h"
 
 #include "duet/error.h"

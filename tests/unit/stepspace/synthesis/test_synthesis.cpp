@@ -1,10 +1,10 @@
 // StepSpace synthesis: the goals of the issue, measured by evaluate, on a generated plan.
 #include <doctest/doctest.h>
 
-#include "bvh.h"
+#include "duet/bvh.h"
 #include "evaluate.h"
-#include "footplan_convert.h"
-#include "plans.h"
+#include "duet/footplan_convert.h"
+#include "test_plans.h"
 #include "step_database.h"
 #include "synthesis.h"
 #include "test_support.h"

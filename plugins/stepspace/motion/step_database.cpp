@@ -1,7 +1,7 @@
 // The step database (step_database.h).
 #include "step_database.h"
 
-#include "bvh.h"
+#include "duet/bvh.h"
 
 #include "duet/error.h"
 #include "duet/files.h"

@@ -1,9 +1,4 @@
-# Unit tests of the audio beat tracker (plugins/midi/audio). The midi plug-in normally defines
-# duet_audio_core; when it does not (yet), build the folder here so the tracker stays tested.
-if(NOT TARGET duet_audio_core)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/plugins/midi/audio ${PROJECT_BINARY_DIR}/audio_core)
-endif()
-
+# Unit tests of the audio beat tracker (plugins/midi/audio).
 add_library(duet_audio_test_support STATIC test_midi.cpp render.cpp)
 target_include_directories(duet_audio_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 

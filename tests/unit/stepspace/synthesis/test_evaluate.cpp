@@ -2,8 +2,8 @@
 #include <doctest/doctest.h>
 
 #include "evaluate.h"
-#include "footplan_convert.h"
-#include "plans.h"
+#include "duet/footplan_convert.h"
+#include "test_plans.h"
 #include "step_database.h"
 #include "synthesis.h"
 

@@ -1,14 +1,13 @@
 // DancePlan + Song -> Footplan (footplan_convert.h).
-#include "footplan_convert.h"
-
-#include "steps.h"
+#include "duet/footplan_convert.h"
 
 #include "duet/error.h"
+#include "duet/motion.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace duet::stepspace {
+namespace duet {
 
 namespace {
 
@@ -194,4 +193,4 @@ FootplanResult make_footplans(const DancePlan& plan, const Song& song, const Foo
     return r;
 }
 
-} // namespace duet::stepspace
+} // namespace duet

@@ -12,7 +12,7 @@
 #include <string>
 #include <string_view>
 
-namespace duet::stepspace {
+namespace duet {
 
 struct BvhOptions {
     double scale = 1.0;          // multiplies offsets and root positions (file units -> cm)
@@ -40,4 +40,4 @@ glm::dquat rotation_from_channels(const std::vector<Channel>& channels, const do
 // The inverse: angles (degrees) per channel of `channels` (position channels get 0).
 void channels_from_rotation(const std::vector<Channel>& channels, const glm::dquat& q, double* degrees_out);
 
-} // namespace duet::stepspace
+} // namespace duet

@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-namespace duet::stepspace {
+namespace duet {
 
 struct FootplanOptions {
     double distance = 70;        // cm between the two dancers' stance centres (hip to hip)
@@ -60,4 +60,4 @@ void neutral_stance(double x, double z, double yaw, double width, FootPlacement&
 // the plan's own times can place.
 FootplanResult make_footplans(const DancePlan& plan, const Song& song, const FootplanOptions& options = {});
 
-} // namespace duet::stepspace
+} // namespace duet

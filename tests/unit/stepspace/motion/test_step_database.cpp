@@ -3,7 +3,7 @@
 
 #include "test_support.h"
 
-#include "bvh.h"
+#include "duet/bvh.h"
 #include "procedural_steps.h"
 #include "step_database.h"
 
