@@ -4,6 +4,7 @@
 #include "arm.h"
 
 #include "duet/error.h"
+#include "duet/joints.h"
 #include "duet/two_bone.h"
 
 #include <algorithm>
@@ -14,19 +15,9 @@ namespace duet::ik {
 namespace {
 
 Side other(Side s) { return s == Side::Left ? Side::Right : Side::Left; }
-const char* side_name(Side s) { return s == Side::Left ? "Left" : "Right"; }
-
-int find_any(const Skeleton& s, std::initializer_list<const char*> names) {
-    for (const char* n : names)
-        if (int j = s.find(n); j >= 0) return j;
-    return -1;
-}
 
 // The thigh joint of a side (the hip a hand can rest on).
-int find_hip(const Skeleton& s, Side side) {
-    return side == Side::Left ? find_any(s, {"LeftUpLeg", "LeftHip", "LHip", "l_hip"})
-                              : find_any(s, {"RightUpLeg", "RightHip", "RHip", "r_hip"});
-}
+int find_hip(const Skeleton& s, Side side) { return find_joint(s, side == Side::Left ? JointRole::LeftThigh : JointRole::RightThigh); }
 
 void add_steps(std::vector<HandSpan> (&hand)[2], const PlanStep* step, double t0, double t1) {
     if (!step || !step->ik.on()) return;
@@ -150,11 +141,11 @@ void blend_into(Hand& h, int f, const ArmIK& ik, double weight, HandsReport& rep
 
 ArmJoints find_arm(const Skeleton& s, Side side, const std::string& who) {
     ArmJoints a;
-    a.wrist = side == Side::Left ? find_any(s, {"LeftHand", "LeftWrist", "LHand", "l_wrist"})
-                                 : find_any(s, {"RightHand", "RightWrist", "RHand", "r_wrist"});
-    if (a.wrist < 0)
-        throw Error(std::string("ik: the ") + who + "'s skeleton has no " + (side == Side::Left ? "left" : "right") +
-                    " wrist joint (expected one of " + side_name(side) + "Hand, " + side_name(side) + "Wrist)");
+    try {
+        a.wrist = require_joint(s, side == Side::Left ? JointRole::LeftWrist : JointRole::RightWrist, who);
+    } catch (const Error& e) {
+        throw Error(std::string("ik: ") + e.what());
+    }
     a.elbow = s.joints[a.wrist].parent;
     a.shoulder = a.elbow >= 0 ? s.joints[a.elbow].parent : -1;
     if (a.shoulder < 0)

@@ -1,70 +1,39 @@
-// mannequin.cpp: the in-memory test figure.
+// mannequin.cpp: the in-memory test figure, on the built-in skeleton.
 #include "mannequin.h"
+
+#include "duet/builtin_skeleton.h"
+#include "duet/two_bone.h"
 
 #include <cmath>
 #include <numbers>
 
 namespace duet::viewer {
 
-Skeleton mannequin_skeleton() {
-    Skeleton s;
-    auto add = [&](const char* name, const char* parent, glm::dvec3 offset) {
-        Joint j;
-        j.name = name;
-        j.parent = parent ? s.find(parent) : -1;
-        j.offset = offset;
-        j.channels = {Channel::Zrotation, Channel::Yrotation, Channel::Xrotation};
-        if (!parent) j.channels.insert(j.channels.begin(), {Channel::Xposition, Channel::Yposition, Channel::Zposition});
-        s.joints.push_back(j);
-    };
-    // Facing +X: left is -Z. Legs hang 92 cm below the hips, which stand at 95 cm.
-    add("Hips", nullptr, {0, 0, 0});
-    add("LeftUpLeg", "Hips", {0, -6, -9});
-    add("LeftLeg", "LeftUpLeg", {0, -43, 0});
-    add("LeftFoot", "LeftLeg", {0, -42, 0});
-    add("LeftToeBase", "LeftFoot", {14, -4, 0});
-    add("RightUpLeg", "Hips", {0, -6, 9});
-    add("RightLeg", "RightUpLeg", {0, -43, 0});
-    add("RightFoot", "RightLeg", {0, -42, 0});
-    add("RightToeBase", "RightFoot", {14, -4, 0});
-    add("LowerBack", "Hips", {0, 8, 0});
-    add("Spine", "LowerBack", {0, 15, 0});
-    add("Spine1", "Spine", {0, 18, 0});
-    add("Neck", "Spine1", {0, 10, 0});
-    add("Head", "Neck", {0, 10, 0});
-    add("LeftArm", "Spine1", {0, 6, -19});
-    add("LeftForeArm", "LeftArm", {0, -28, 0});
-    add("LeftHand", "LeftForeArm", {0, -25, 0});
-    add("RightArm", "Spine1", {0, 6, 19});
-    add("RightForeArm", "RightArm", {0, -28, 0});
-    add("RightHand", "RightForeArm", {0, -25, 0});
-    for (Joint& j : s.joints) {
-        if (j.name == "Head") j.has_end_site = true, j.end_site = {0, 18, 0};
-        if (j.name.find("Toe") != std::string::npos) j.has_end_site = true, j.end_site = {6, 0, 0};
-        if (j.name.find("Hand") != std::string::npos) j.has_end_site = true, j.end_site = {0, -8, 0};
-    }
-    return s;
-}
-
 Motion mannequin_motion(double x, double z, double yaw, double seconds, double fps, double period) {
     Motion m;
-    m.skeleton = mannequin_skeleton();
+    m.skeleton = builtin_skeleton();
     m.frame_time = 1.0 / fps;
     m.resize(int(std::floor(seconds * fps + 1e-9)) + 1);
-    int arm_l = m.skeleton.index("LeftArm"), arm_r = m.skeleton.index("RightArm");
-    int fore_l = m.skeleton.index("LeftForeArm"), fore_r = m.skeleton.index("RightForeArm");
-    const glm::dvec3 up(0, 1, 0), side(0, 0, 1);
+    const Skeleton& sk = m.skeleton;
+    const int arm[2] = {sk.index("LeftArm"), sk.index("RightArm")};
+    const int fore[2] = {sk.index("LeftForeArm"), sk.index("RightForeArm")};
+    const glm::dvec3 up(0, 1, 0);
     for (int f = 0; f < m.frames(); ++f) {
-        double t = f * m.frame_time;
-        double phase = period > 0 ? std::sin(2 * std::numbers::pi * t / period) : 0.0;
-        m.root_positions[size_t(f)] = {x, 95.0 + 1.5 * phase, z};
-        m.rotation(f, 0) = glm::angleAxis(yaw + 0.08 * phase, up);
-        // Arms raised forward towards a partner, so hands can be joined in front of the body.
-        glm::dquat raise = glm::angleAxis(1.0 + 0.15 * phase, side);
-        m.rotation(f, arm_l) = raise;
-        m.rotation(f, arm_r) = raise;
-        m.rotation(f, fore_l) = glm::angleAxis(0.5, side);
-        m.rotation(f, fore_r) = glm::angleAxis(0.5, side);
+        const double t = f * m.frame_time;
+        const double phase = period > 0 ? std::sin(2 * std::numbers::pi * t / period) : 0.0;
+        m.root_positions[size_t(f)] = {x, builtin::kStandingHips - 1 + 1.5 * phase, z};
+        // The rest pose faces +Z: a turn of yaw + 90 degrees faces direction_of_yaw(yaw).
+        m.rotation(f, 0) = glm::angleAxis(yaw + std::numbers::pi / 2 + 0.08 * phase, up);
+        for (int s = 0; s < 2; ++s) {
+            const double side = s == 0 ? 1 : -1;  // the rest arm points to +X (left) or -X (right)
+            // In the body's rest frame (+Z forward): the upper arm down and forward, the forearm
+            // forward, towards a partner.
+            const glm::dvec3 rest(side, 0, 0);
+            const glm::dquat upper = aim_rotation(rest, glm::dvec3(side * 0.3, -0.75 - 0.1 * phase, 0.6));
+            const glm::dquat lower_world = aim_rotation(upper * rest, glm::dvec3(side * 0.15, -0.2, 1.0)) * upper;
+            m.rotation(f, arm[s]) = upper;
+            m.rotation(f, fore[s]) = glm::normalize(glm::inverse(upper) * lower_world);
+        }
     }
     return m;
 }

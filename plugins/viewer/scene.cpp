@@ -1,6 +1,8 @@
 // scene.cpp: posing the bodies, choosing the footprints and the HUD for one moment.
 #include "scene.h"
 
+#include "duet/joints.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -74,14 +76,6 @@ const PlanBeat* beat_at(const Couple& c, double t) {
     return cur;
 }
 
-int find_joint(const Motion& m, std::initializer_list<const char*> names) {
-    for (const char* n : names) {
-        int j = m.skeleton.find(n);
-        if (j >= 0) return j;
-    }
-    return -1;
-}
-
 // Links between the hands the plan joins at this beat (IK state of the leader's step, else the
 // partner's): the leader's left with the partner's right and so on, as two people facing.
 void add_hands(Scene& s, const Couple& c, const PlanBeat* b, double t) {
@@ -91,14 +85,14 @@ void add_hands(Scene& s, const Couple& c, const PlanBeat* b, double t) {
     else if (b->partner && b->partner->ik.on()) hand = b->partner->ik.hand;
     if (hand == IKHand::None) return;
     WorldPose lp = c.leader->world_pose(t), pp = c.partner->world_pose(t);
-    auto link = [&](const char* leader_hand, const char* partner_hand) {
-        int a = find_joint(*c.leader, {leader_hand});
-        int b2 = find_joint(*c.partner, {partner_hand});
+    auto link = [&](JointRole leader_hand, JointRole partner_hand) {
+        int a = find_joint(c.leader->skeleton, leader_hand);
+        int b2 = find_joint(c.partner->skeleton, partner_hand);
         if (a < 0 || b2 < 0) return;
         s.capsules.push_back({glm::vec3(lp.positions[size_t(a)]), glm::vec3(pp.positions[size_t(b2)]), 1.5f, s.palette.hands});
     };
-    if (hand == IKHand::Both || hand == IKHand::Left) link("LeftHand", "RightHand");
-    if (hand == IKHand::Both || hand == IKHand::Right) link("RightHand", "LeftHand");
+    if (hand == IKHand::Both || hand == IKHand::Left) link(JointRole::LeftWrist, JointRole::RightWrist);
+    if (hand == IKHand::Both || hand == IKHand::Right) link(JointRole::RightWrist, JointRole::LeftWrist);
 }
 
 glm::vec3 root_of(const Motion& m, double t) {

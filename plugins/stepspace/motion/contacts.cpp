@@ -2,6 +2,7 @@
 #include "contacts.h"
 
 #include "duet/error.h"
+#include "duet/joints.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,25 +10,6 @@
 namespace duet::stepspace {
 
 namespace {
-
-int find_any(const Skeleton& s, std::initializer_list<const char*> names) {
-    for (const char* n : names) {
-        int j = s.find(n);
-        if (j >= 0) return j;
-    }
-    return -1;
-}
-
-int require_joint(const Skeleton& s, std::initializer_list<const char*> names, const char* what) {
-    int j = find_any(s, names);
-    if (j < 0) {
-        std::string list;
-        for (const char* n : names) list += (list.empty() ? "" : ", ") + std::string(n);
-        throw Error("no " + std::string(what) + " joint in the skeleton (expected one of: " + list + ")" +
-                    did_you_mean(*names.begin(), s.names()));
-    }
-    return j;
-}
 
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0;
@@ -39,18 +21,12 @@ double percentile(std::vector<double> v, double p) {
 } // namespace
 
 FootJoints find_foot_joints(const Skeleton& s, Foot foot) {
+    const bool left = foot == Foot::Left;
     FootJoints f;
-    if (foot == Foot::Left) {
-        f.hip = require_joint(s, {"LeftUpLeg", "LeftHip", "LHip", "l_hip"}, "left thigh");
-        f.knee = require_joint(s, {"LeftLeg", "LeftKnee", "LKnee", "l_knee"}, "left knee");
-        f.ankle = require_joint(s, {"LeftFoot", "LeftAnkle", "LAnkle", "l_ankle"}, "left ankle");
-        f.toe = find_any(s, {"LeftToeBase", "LeftToe", "LToe", "l_toe"});
-    } else {
-        f.hip = require_joint(s, {"RightUpLeg", "RightHip", "RHip", "r_hip"}, "right thigh");
-        f.knee = require_joint(s, {"RightLeg", "RightKnee", "RKnee", "r_knee"}, "right knee");
-        f.ankle = require_joint(s, {"RightFoot", "RightAnkle", "RAnkle", "r_ankle"}, "right ankle");
-        f.toe = find_any(s, {"RightToeBase", "RightToe", "RToe", "r_toe"});
-    }
+    f.hip = require_joint(s, left ? JointRole::LeftThigh : JointRole::RightThigh);
+    f.knee = require_joint(s, left ? JointRole::LeftKnee : JointRole::RightKnee);
+    f.ankle = require_joint(s, left ? JointRole::LeftAnkle : JointRole::RightAnkle);
+    f.toe = find_joint(s, left ? JointRole::LeftToe : JointRole::RightToe);
     return f;
 }
 

@@ -19,8 +19,8 @@ namespace duet::stepspace {
 struct FootJoints {
     int hip = -1, knee = -1, ankle = -1, toe = -1;
 };
-// Found by the usual names (CMU: LeftUpLeg, LeftLeg, LeftFoot, LeftToeBase); throws duet::Error
-// naming the joint it could not find and the skeleton's closest name.
+// Found by role (duet/joints.h: CMU LeftUpLeg, LeftLeg, LeftFoot, LeftToeBase, or an alias);
+// throws duet::Error naming the joint it could not find and the skeleton's closest name.
 FootJoints find_foot_joints(const Skeleton& skeleton, Foot foot);
 
 struct Contact {

@@ -31,10 +31,6 @@ struct ProceduralOptions {
     int lead_out_beats = 1;
 };
 
-// A skeleton with the joint names, hierarchy and channels of the CMU conversions in
-// ../shared/mocap (Hips ... RThumb), with our own round bone lengths; rest pose facing +Z.
-Skeleton cmu_like_skeleton();
-
 struct ProceduralClip {
     std::string name;
     Motion motion;

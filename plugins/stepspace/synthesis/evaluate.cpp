@@ -4,6 +4,8 @@
 #include "contacts.h"
 #include "steps.h"
 
+#include "duet/joints.h"
+
 #include <algorithm>
 #include <vector>
 
@@ -55,12 +57,6 @@ int contact_onset(const std::vector<glm::dvec3>& ankle, const std::vector<glm::d
     while (f < c.last && !still(f)) ++f;
     while (f > 0 && still(f - 1)) --f;
     return f;
-}
-
-int find_any(const Skeleton& sk, std::initializer_list<const char*> names) {
-    for (const char* n : names)
-        if (int j = sk.find(n); j >= 0) return j;
-    return -1;
 }
 
 } // namespace
@@ -188,9 +184,10 @@ CoupleEvaluation evaluate_couple(const Motion& a, const Motion& b) {
     };
     auto body = [](const Skeleton& sk) {
         Body r;
-        r.hips = find_any(sk, {"Hips"});
-        if (r.hips < 0) r.hips = 0;
-        r.neck = find_any(sk, {"Neck", "Neck1", "Spine1", "Head"});
+        r.hips = std::max(0, find_joint(sk, JointRole::Hips));  // else the root
+        r.neck = -1;  // the top of the trunk segment
+        for (JointRole top : {JointRole::Neck, JointRole::Chest, JointRole::Head})
+            if (r.neck < 0) r.neck = find_joint(sk, top);
         r.legs[0] = find_foot_joints(sk, Foot::Left), r.legs[1] = find_foot_joints(sk, Foot::Right);
         return r;
     };

@@ -35,7 +35,9 @@ TEST_CASE("each body is one capsule per bone in its dancer's colour, hands linke
     Couple c = mambo_couple(false);
     Scene s = build_scene(c, 0.1);
     int bones = 0;
-    for (const auto& j : c.leader->skeleton.joints) bones += (j.parent >= 0) + j.has_end_site;
+    // Zero-length bones (the built-in skeleton's LHipJoint, LowerBack) draw nothing.
+    for (const auto& j : c.leader->skeleton.joints)
+        bones += (j.parent >= 0 && glm::length(j.offset) > 0.5) + (j.has_end_site && glm::length(j.end_site) > 0.5);
     CHECK(count_colour(s, s.palette.leader) == bones);
     CHECK(count_colour(s, s.palette.partner) == bones);
     CHECK(count_colour(s, s.palette.hands) == 2);  // IK Both: two links
