@@ -1,6 +1,7 @@
 // DancePlan + Song -> Footplan (footplan_convert.h).
 #include "duet/footplan_convert.h"
 
+#include "duet/beat_clock.h"
 #include "duet/error.h"
 #include "duet/motion.h"
 
@@ -12,28 +13,6 @@ namespace duet {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
-// Times of 1-based song beats: the song's grid, extrapolated past its ends; without a grid, the
-// plan's own times (or its BeatsPerSecond).
-class BeatClock {
-public:
-    BeatClock(const DancePlan& plan, const Song& song) : plan_(plan), song_(song) {}
-    double time(int beat) const {
-        if (!song_.beats.empty()) {
-            const long i = long(beat) - 1;
-            if (i >= 0 && size_t(i) < song_.beats.size()) return song_.beats[size_t(i)].time;
-            return song_.time_at_beat(double(i));
-        }
-        const double bps = plan_.beats_per_second > 0 ? plan_.beats_per_second : 1.0;
-        return (beat - 1) / bps;
-    }
-    // A plan beat's time: the song's grid when it has one, else what the plan says.
-    double time(const PlanBeat& b) const { return song_.beats.empty() ? plan_.time_of(b) : time(b.beat); }
-
-private:
-    const DancePlan& plan_;
-    const Song& song_;
-};
 
 // Rotates a floor point (x, z) by `a` radians about +Y (counter-clockwise seen from above).
 void rotate_xz(double& x, double& z, double a) {
@@ -143,7 +122,7 @@ DancerFootplan convert_dancer(const std::string& dancer, const DancePlan& plan, 
         s.foot = p.foot;
         s.f0 = p.f0, s.f1 = p.f1, s.sup = p.sup;
         s.touch_down = p.at.time;
-        const double before = clock.time(p.at.beat - 1);
+        const double before = clock.time(double(p.at.beat - 2));  // the previous beat
         s.start = i == 0 ? std::min(0.0, s.touch_down) : previous_touch;
         s.lift_off = std::clamp(before + o.stance_ratio * (s.touch_down - before), s.start, s.touch_down);
         s.beat = p.at.beat - 1;
@@ -182,8 +161,8 @@ FootplanResult make_footplans(const DancePlan& plan, const Song& song, const Foo
                                     " (expected increasing beats)"));
         last_beat = b.beat;
     }
-    const BeatClock clock(plan, song);
-    const double duration = std::max({song.duration, clock.time(plan.song_beats() + 1), 0.0});
+    const BeatClock clock(&song, &plan);
+    const double duration = std::max({song.duration, clock.time(double(plan.song_beats())), 0.0});
     FootplanResult r;
     FootPlacement l, rt;
     neutral_stance(0, 0, 0, o.stance_width, l, rt);

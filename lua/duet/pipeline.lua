@@ -106,9 +106,10 @@ function M.synthesize(fl, fp, db, opts)
   return leader, partner, { leader = leader_report, partner = partner_report }
 end
 
-function M.join_hands(leader, partner, plan, opts)
+-- `song` (optional) puts the plan's hand holds on the song's beat clock.
+function M.join_hands(leader, partner, plan, opts, song)
   opts = opts or {}
-  return require("ik").hands { leader = leader, partner = partner, plan = plan, blend = opts.blend or 0.2 }
+  return require("ik").hands { leader = leader, partner = partner, plan = plan, song = song, blend = opts.blend or 0.2 }
 end
 
 function M.evaluate(leader, partner, fl, fp, song)
@@ -162,10 +163,10 @@ function M.run(opts, log)
   r.leader, r.partner, r.synthesis = stage(log, "synthesis", function()
     return M.synthesize(r.fl, r.fp, r.db, opts)
   end)
-  r.hands = select(3, stage(log, "hands", function() return M.join_hands(r.leader, r.partner, r.plan, opts) end))
+  r.hands = select(3, stage(log, "hands", function() return M.join_hands(r.leader, r.partner, r.plan, opts, r.song) end))
   r.popping = {}
   for _, who in ipairs { "leader", "partner" } do
-    r.popping[who] = require("ik").popping { motion = r[who], leader = r.leader, partner = r.partner, plan = r.plan,
+    r.popping[who] = require("ik").popping { motion = r[who], leader = r.leader, partner = r.partner, plan = r.plan, song = r.song,
                                              blend = opts.blend }
   end
   r.leader:save_bvh(path "leader.bvh")

@@ -3,6 +3,7 @@
 
 #include "arm.h"
 
+#include "duet/beat_clock.h"
 #include "duet/error.h"
 #include "duet/joints.h"
 #include "duet/two_bone.h"
@@ -154,13 +155,13 @@ ArmJoints find_arm(const Skeleton& s, Side side, const std::string& who) {
     return a;
 }
 
-PlanKeys keys_from_plan(const DancePlan& plan) {
+PlanKeys keys_from_plan(const DancePlan& plan, const Song* song) {
     PlanKeys k;
-    const double beat = plan.beats_per_second > 0 ? 1 / plan.beats_per_second : 0.5;
+    const BeatClock clock(song, &plan);
     for (size_t i = 0; i < plan.beats.size(); ++i) {
         const PlanBeat& b = plan.beats[i];
-        double t0 = plan.time_of(b);
-        double t1 = i + 1 < plan.beats.size() ? plan.time_of(plan.beats[i + 1]) : t0 + beat;
+        double t0 = clock.time(b);
+        double t1 = i + 1 < plan.beats.size() ? clock.time(plan.beats[i + 1]) : clock.time(double(b.beat));
         add_steps(k.leader.hand, b.leader ? &*b.leader : nullptr, t0, t1);
         add_steps(k.partner.hand, b.partner ? &*b.partner : nullptr, t0, t1);
     }

@@ -1,7 +1,8 @@
 // Joined hands from a danceplan (thesis 4.3, with the blend window the thesis lacked).
 //
 // 1. The plan's IK states become spans per dancer and hand (keys_from_plan): a step's state holds
-//    from its beat's time to the next beat's time; Hand Both / Left / Right picks the hands.
+//    from its beat's time to the next beat's time, on the beat clock (duet/beat_clock.h); Hand
+//    Both / Left / Right picks the hands.
 // 2. Each frame: forward kinematics of BOTH dancers first; then every hand's target from those
 //    poses: "Opposite" = the other dancer's facing wrist (leader left <-> partner right, leader
 //    right <-> partner left), any other name = that joint of the other dancer (the thesis' closed
@@ -18,6 +19,7 @@
 
 #include "duet/danceplan.h"
 #include "duet/motion.h"
+#include "duet/song.h"
 
 #include <string>
 #include <vector>
@@ -35,7 +37,9 @@ struct PlanKeys {
     DancerKeys leader, partner;
 };
 
-PlanKeys keys_from_plan(const DancePlan& plan);
+// The spans of the plan's IK states on the song's clock (duet/beat_clock.h; no song: the plan's
+// own times).
+PlanKeys keys_from_plan(const DancePlan& plan, const Song* song = nullptr);
 // The thesis' second setup: IK on for all four hands over [0, duration]: leader left <-> partner
 // right joined; partner left on the leader's right shoulder; leader right on the partner's left hip.
 PlanKeys closed_keys(double duration);

@@ -209,7 +209,13 @@ PlanKeys read_keys(lua_State* L, const lua::Options& o, const Motion& leader, co
     o.push("plan");
     auto plan = lua::check_object<DancePlan>(L, -1, kPlan);
     lua_pop(L, 1);
-    return keys_from_plan(*plan);
+    std::shared_ptr<Song> song;
+    if (o.push("song") != LUA_TNIL) {
+        song = lua::test_object<Song>(L, -1, "duet.Song");
+        if (!song) o.fail("song", "duet.Song");
+    }
+    lua_pop(L, 1);
+    return keys_from_plan(*plan, song.get());
 }
 
 std::shared_ptr<Motion> motion_option(lua_State* L, const lua::Options& o, const char* key) {
@@ -223,7 +229,7 @@ std::shared_ptr<Motion> motion_option(lua_State* L, const lua::Options& o, const
 
 int hands_lua(lua_State* L) {
     return lua::guard(L, [&] {
-        lua::Options o(L, 1, "ik.hands", {"leader", "partner", "plan", "blend", "setup", "swivel"});
+        lua::Options o(L, 1, "ik.hands", {"leader", "partner", "plan", "song", "blend", "setup", "swivel"});
         auto leader = motion_option(L, o, "leader"), partner = motion_option(L, o, "partner");
         if (leader == partner) throw lua::ArgError("ik.hands: leader and partner must be two different motions");
         HandsOptions opt;
@@ -253,7 +259,7 @@ int hands_lua(lua_State* L) {
 // popping measure of `motion` at the switches of the plan's keys (all four hands).
 int popping_lua(lua_State* L) {
     return lua::guard(L, [&] {
-        lua::Options o(L, 1, "ik.popping", {"motion", "leader", "partner", "plan", "blend", "setup"});
+        lua::Options o(L, 1, "ik.popping", {"motion", "leader", "partner", "plan", "song", "blend", "setup"});
         auto m = motion_option(L, o, "motion");
         auto leader = motion_option(L, o, "leader"), partner = motion_option(L, o, "partner");
         double blend = o.number("blend", 0.2);

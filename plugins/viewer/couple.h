@@ -3,6 +3,7 @@
 
 #include "footprints.h"
 
+#include "duet/beat_clock.h"
 #include "duet/danceplan.h"
 #include "duet/motion.h"
 #include "duet/song.h"
@@ -18,16 +19,17 @@ struct Couple {
     std::shared_ptr<const DancePlan> plan;  // may be null: no footprints, no moves in the HUD
     std::shared_ptr<const Song> song;       // may be null: beats from the plan's tempo
     Footprints prints;                      // filled by finish()
-    std::vector<double> beat_times;         // seconds of each 1-based plan beat (index beat-1)
+    BeatClock clock;                        // the song's and plan's clock (duet/beat_clock.h), by finish()
 
-    // Computes beat_times and the footprints (from `footplan` when given, else from the plan).
+    // Sets the clock and the footprints (from `footplan` when given, else from the plan). Call
+    // again whenever song or plan change.
     void finish(const Footplan* footplan = nullptr);
     // The length of the show: the song's, else the longest motion's, else the plan's.
     double duration() const;
     // Seconds of a 1-based plan beat.
-    double beat_time(int beat) const;
+    double beat_time(int beat) const { return clock.time(double(beat - 1)); }
     // The tempo at time t in beats per minute.
-    double bpm_at(double t) const;
+    double bpm_at(double t) const { return clock.bpm_at(t); }
 };
 
 } // namespace duet::viewer

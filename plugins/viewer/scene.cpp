@@ -152,7 +152,7 @@ glm::vec3 smoothed_focus(const Couple& c, double t) {
         sum += centre / float(m);
         ++n;
     }
-    if (n == 0) return {kPartnerDistance * 0.5f, 90.0f, 0.0f};
+    if (n == 0) return {duet::kPartnerDistance * 0.5f, 90.0f, 0.0f};
     glm::vec3 f = sum / float(n);
     f.y = 90.0f;  // look at the chest height, not at the bobbing hips
     return f;

@@ -40,21 +40,11 @@ struct State {
         if (panel.log.size() > 200) panel.log.erase(panel.log.begin());
         if (log) log(line);
     }
-    // The neighbouring beat before or after t: the song's grid, else the plan's, else 0.5 s.
+    // The neighbouring beat before or after t, on the couple's clock.
     double step_beat(int dir) const {
-        std::vector<double> times;
-        if (couple.song && !couple.song->beats.empty())
-            for (const Beat& b : couple.song->beats) times.push_back(b.time);
-        else times = couple.beat_times;
-        if (times.empty()) return std::max(0.0, t + 0.5 * dir);
-        if (dir > 0) {
-            for (double bt : times)
-                if (bt > t + 1e-3) return bt;
-            return times.back();
-        }
-        for (auto it = times.rbegin(); it != times.rend(); ++it)
-            if (*it < t - 1e-3) return *it;
-        return 0.0;
+        const double b = couple.clock.beat_at(t);
+        const double next = dir > 0 ? std::floor(b + 1e-6) + 1 : std::ceil(b - 1e-6) - 1;
+        return std::max(0.0, couple.clock.time(std::max(0.0, next)));
     }
 };
 

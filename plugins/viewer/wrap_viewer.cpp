@@ -202,7 +202,7 @@ int l_mannequin(lua_State* L) {
         double seconds = o.number("seconds", 4), fps = o.number("fps", 60);
         if (!(seconds >= 0 && seconds <= 3600)) o.fail("seconds", "number 0..3600");
         if (!(fps > 0 && fps <= 240)) o.fail("fps", "number in (0, 240]");
-        double x = o.number("x", partner ? kPartnerDistance : 0.0);
+        double x = o.number("x", partner ? duet::kPartnerDistance : 0.0);
         double yaw = o.number("yaw", partner ? M_PI : 0.0);
         auto m = std::make_shared<Motion>(mannequin_motion(x, o.number("z", 0), yaw, seconds, fps, o.number("period", 1.0)));
         m->source = "viewer.mannequin";

@@ -17,7 +17,7 @@ namespace {
 Couple couple() {
     Couple c;
     c.leader = std::make_shared<Motion>(mannequin_motion(0, 0, 0, 10, 60, 1));
-    c.partner = std::make_shared<Motion>(mannequin_motion(kPartnerDistance, 0, 3.14159265, 10, 60, 1));
+    c.partner = std::make_shared<Motion>(mannequin_motion(duet::kPartnerDistance, 0, 3.14159265, 10, 60, 1));
     c.finish();
     return c;
 }

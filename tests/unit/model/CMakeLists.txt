@@ -1,6 +1,8 @@
 # The model part of libduet (host/model): motion and forward kinematics, the two-bone solve, BVH,
-# the plan-to-footprints conversion. The stepspace core provides realistic test motions (the
-# procedural clips) and the danceplan core a generated plan; neither is under test here.
-duet_add_test(model_tests SOURCES test_motion.cpp test_two_bone.cpp test_bvh.cpp test_footplan_convert.cpp
-  LIBS libduet duet_stepspace_core duet_danceplan_core)
+# the plan-to-footprints conversion, the beat clock. The stepspace core provides realistic test
+# motions (the procedural clips), the danceplan core a generated plan, the midi core songs with
+# tempo changes; test_beat_clock.cpp checks that ik and the viewer keep time on the one clock.
+duet_add_test(model_tests
+  SOURCES test_motion.cpp test_two_bone.cpp test_bvh.cpp test_footplan_convert.cpp test_beat_clock.cpp
+  LIBS libduet duet_stepspace_core duet_danceplan_core duet_midi_core duet_ik_core duet_viewer_core)
 target_compile_definitions(model_tests PRIVATE DUET_HAVE_DANCEPLAN_CORE=1)

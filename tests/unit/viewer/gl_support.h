@@ -32,7 +32,7 @@ inline void require_context() {
 inline Couple still_couple() {
     Couple c;
     c.leader = std::make_shared<Motion>(mannequin_motion(0, 0, 0, 2, 30, 0));
-    c.partner = std::make_shared<Motion>(mannequin_motion(kPartnerDistance, 0, 3.14159265358979, 2, 30, 0));
+    c.partner = std::make_shared<Motion>(mannequin_motion(duet::kPartnerDistance, 0, 3.14159265358979, 2, 30, 0));
     c.finish();
     return c;
 }

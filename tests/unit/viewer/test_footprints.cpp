@@ -1,4 +1,4 @@
-// Footprints accumulated from a plan's relative steps (FORMATS.md's worked Mambo example).
+// Footprints of a plan, through the model's one conversion (docs/formats.md's worked Mambo example).
 #include <doctest/doctest.h>
 
 #include "footprints.h"
@@ -12,7 +12,7 @@ using namespace duet::viewer;
 
 TEST_CASE("the leader's Mambo lands where FORMATS.md's worked example says") {
     DancePlan plan = plans::mambo_plan();
-    Footprints f = footprints_from_plan(plan);
+    Footprints f = footprints_of(plan);
     REQUIRE(f.stance.size() == 4);
     REQUIRE(f.steps.size() == size_t(plans::moving_steps(plan)));
     std::vector<Footprint> leader;
@@ -42,18 +42,20 @@ TEST_CASE("the partner starts 70 cm away facing the leader, and her steps are in
     b.beat = 1;
     b.partner = plans::step("Forward_P", 1, kFootLeft, 20, -20);  // 20 forward, 20 to her left
     plan.beats.push_back(b);
-    Footprints f = footprints_from_plan(plan);
+    FootplanOptions no_correction;  // a one-step move that does not return: keep where it goes
+    no_correction.correct_drift = false;
+    Footprints f = footprints_of(plan, nullptr, no_correction);
     const Footprint* right = nullptr;
     for (const auto& p : f.stance)
         if (p.dancer == Dancer::Partner && p.foot == Foot::Right) right = &p;
     REQUIRE(right);
-    CHECK(right->x == doctest::Approx(kPartnerDistance));
-    CHECK(right->z == doctest::Approx(-kStanceHalfWidth));  // facing -X, her right is world -Z
+    CHECK(right->x == doctest::Approx(duet::kPartnerDistance));
+    CHECK(right->z == doctest::Approx(-(duet::kStanceWidth / 2)));  // facing -X, her right is world -Z
     CHECK(std::abs(right->yaw) == doctest::Approx(std::numbers::pi));
     REQUIRE(f.steps.size() == 1);
     // Forward for her is towards the leader (-X), and the left foot lands beside her right.
-    CHECK(f.steps[0].x == doctest::Approx(kPartnerDistance - 20));
-    CHECK(f.steps[0].z == doctest::Approx(kStanceHalfWidth));
+    CHECK(f.steps[0].x == doctest::Approx(duet::kPartnerDistance - 20));
+    CHECK(f.steps[0].z == doctest::Approx((duet::kStanceWidth / 2)));
 }
 
 TEST_CASE("a step's Rot turns the foot relative to the support foot, and later steps follow it") {
@@ -64,7 +66,9 @@ TEST_CASE("a step's Rot turns the foot relative to the support foot, and later s
     b2.beat = 2;
     b2.leader = plans::step("Turn", 2, kFootRight, 30, 0, 0);   // right steps 30 along the left's heading
     plan.beats = {b1, b2};
-    Footprints f = footprints_from_plan(plan);
+    FootplanOptions no_correction;  // the move turns on purpose: keep its drift
+    no_correction.correct_drift = false;
+    Footprints f = footprints_of(plan, nullptr, no_correction);
     REQUIRE(f.steps.size() == 2);
     CHECK(f.steps[0].yaw == doctest::Approx(std::numbers::pi / 2));
     // Heading π/2 faces -Z on the floor (duet/motion.h): 30 forward from the left foot at z = -10.

@@ -41,7 +41,7 @@ TEST_CASE("PNG encoding round-trips every pixel, and bad bytes are a clear error
 
 TEST_CASE("the chart holds one footprint per planned step, numbered by beat, moves labelled") {
     DancePlan plan = plans::mambo_plan(3);
-    Footprints prints = footprints_from_plan(plan);
+    Footprints prints = footprints_of(plan);
     std::string svg = to_svg(chart_drawing(plan, prints));
     CHECK(count(svg, "class=\"step\"") == plans::moving_steps(plan));
     CHECK(count(svg, "data-dancer=\"leader\"") == 18);
@@ -55,7 +55,7 @@ TEST_CASE("the chart holds one footprint per planned step, numbered by beat, mov
 
 TEST_CASE("the chart's PNG shows both dancers' colours, and the file is written by extension") {
     DancePlan plan = plans::mambo_plan(1);
-    Footprints prints = footprints_from_plan(plan);
+    Footprints prints = footprints_of(plan);
     std::string dir = duet::test::temp_dir("viewer-chart");
     write_chart(plan, prints, dir + "/plan.png");
     write_chart(plan, prints, dir + "/plan.svg");

@@ -16,7 +16,7 @@ namespace {
 Couple mambo_couple(bool with_song) {
     Couple c;
     c.leader = std::make_shared<Motion>(mannequin_motion(0, 0, 0, 4, 30, 1));
-    c.partner = std::make_shared<Motion>(mannequin_motion(kPartnerDistance, 0, 3.14159265, 4, 30, 1));
+    c.partner = std::make_shared<Motion>(mannequin_motion(duet::kPartnerDistance, 0, 3.14159265, 4, 30, 1));
     c.plan = std::make_shared<DancePlan>(plans::mambo_plan(2));
     if (with_song) c.song = std::make_shared<Song>(plans::steady_song(24, 180));
     c.finish();

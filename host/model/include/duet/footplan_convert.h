@@ -7,7 +7,8 @@
 // foot stood. A null step (Foot 2) adds nothing: both feet stay planted. Steps by the same foot
 // in a row all use the other foot as support, which therefore has one long stance.
 //
-// Times come from the song's beat grid: the touch-down is on the step's beat; the lift-off is
+// Times come from the beat clock (duet/beat_clock.h: the song's grid first, else the plan's own
+// times): the touch-down is on the step's beat; the lift-off is
 // `stance_ratio` of the way from the previous beat to it (0.5: half the beat in double support,
 // half in the air). A step starts at the dancer's previous touch-down (time 0 for the first)
 // and ends at the dancer's next lift-off (the end of the plan for the last).
@@ -28,10 +29,15 @@
 
 namespace duet {
 
+// Where the partners start: this far apart (cm, stance centre to stance centre, hip to hip),
+// each with the feet this far apart. The one place these numbers are written.
+constexpr double kPartnerDistance = 70;
+constexpr double kStanceWidth = 20;
+
 struct FootplanOptions {
-    double distance = 70;        // cm between the two dancers' stance centres (hip to hip)
+    double distance = kPartnerDistance;  // cm between the two dancers' stance centres (hip to hip)
     double stance_ratio = 0.5;   // fraction of the beat before a touch-down with both feet down, (0, 1)
-    double stance_width = 20;    // cm between a dancer's feet in the neutral stance
+    double stance_width = kStanceWidth;  // cm between a dancer's feet in the neutral stance
     bool correct_drift = true;   // take each move's drift out (see above)
     double drift_cm = 0.5;       // a move drifts when a foot ends farther than this from its start
     double drift_degrees = 0.5;  // ... or turned by more than this
