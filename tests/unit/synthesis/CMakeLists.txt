@@ -6,7 +6,7 @@ if(TARGET duet_danceplan_core)
   set(SYNTHESIS_TEST_DEFS DUET_HAVE_DANCEPLAN_CORE=1)
 endif()
 duet_add_test(synthesis_tests
-  SOURCES test_footplan_convert.cpp test_footplan_csv.cpp test_step_warp.cpp test_synthesis.cpp test_evaluate.cpp
+  SOURCES test_footplan_convert.cpp test_footplan_csv.cpp test_step_warp.cpp test_synthesis.cpp test_evaluate.cpp test_naturalness.cpp
   LIBS ${SYNTHESIS_TEST_LIBS})
 if(SYNTHESIS_TEST_DEFS)
   target_compile_definitions(synthesis_tests PRIVATE ${SYNTHESIS_TEST_DEFS})
