@@ -170,11 +170,13 @@ int evaluate_lua(lua_State* L) {
 
 } // namespace
 
-void open_footplan_api(lua_State* L);  // wrap_Footplan.cpp
+void open_footplan_api(lua_State* L);      // wrap_Footplan.cpp
+void open_naturalness_api(lua_State* L);   // wrap_naturalness.cpp
 
-// Adds footplans, load_footplan, synthesize and evaluate to the module table on top of the stack.
+// Adds footplans, load_footplan, synthesize, evaluate and naturalness to the module table on top of the stack.
 int open_synthesis_api(lua_State* L) {
     open_footplan_api(L);
+    open_naturalness_api(L);
     static const luaL_Reg functions[] = {{"synthesize", synthesize_lua}, {"evaluate", evaluate_lua}, {nullptr, nullptr}};
     luaL_setfuncs(L, functions, 0);
     return 0;
