@@ -416,38 +416,46 @@ void measure_acceleration(const DancerTrack& t, const std::array<double, kRoleCo
 }
 
 // Mirror/copy: min over 8 transforms and lags within +-0.5 s of the median RMS joint distance
-// between the leader's body pose and the transformed partner's.
+// between the leader's body pose and the transformed partner's. A transform flips the sign of
+// the lateral and/or forward coordinate and may swap left and right, so
+// |L - T(P)|^2 = |L|^2 + |P|^2 - 2 (sl Lx.Px' + Ly.Py' + sf Lz.Pz'), with P' = P swapped or not:
+// three dot products per swap give all four sign choices.
 double mirror_distance(const std::vector<BodyPose>& leader, const std::vector<BodyPose>& partner, double dt) {
     const int n = int(std::min(leader.size(), partner.size()));
     const int max_lag = round_frames(0.5, dt);
+    auto norm2 = [](const BodyPose& p) {
+        double s = 0;
+        for (const glm::dvec3& v : p) s += glm::dot(v, v);
+        return s;
+    };
+    std::vector<double> nl(static_cast<size_t>(n)), np(static_cast<size_t>(n));
+    for (int f = 0; f < n; ++f) {
+        nl[size_t(f)] = norm2(leader[size_t(f)]);
+        np[size_t(f)] = norm2(partner[size_t(f)]);
+    }
     double best = kNaN;
-    std::vector<double> d;
-    for (int swap = 0; swap < 2; ++swap)
-        for (int sl = 0; sl < 2; ++sl)
-            for (int sf = 0; sf < 2; ++sf) {
-                const glm::dvec3 sign(sl ? -1 : 1, 1, sf ? -1 : 1);
-                // The transformed partner, once per transform.
-                std::vector<BodyPose> p(static_cast<size_t>(n));
-                for (int f = 0; f < n; ++f)
-                    for (int j = 0; j < 12; ++j) {
-                        const int src = (swap && j >= 2) ? (j % 2 == 0 ? j + 1 : j - 1) : j;
-                        p[size_t(f)][size_t(j)] = partner[size_t(f)][size_t(src)] * sign;
-                    }
-                for (int lag = -max_lag; lag <= max_lag; ++lag) {
-                    d.clear();
-                    for (int f = std::max(0, -lag); f < n && f + lag < n; ++f) {
-                        double sum = 0;
-                        for (int j = 0; j < 12; ++j) {
-                            const glm::dvec3 e = leader[size_t(f)][size_t(j)] - p[size_t(f + lag)][size_t(j)];
-                            sum += glm::dot(e, e);
-                        }
-                        d.push_back(std::sqrt(sum / 12));
-                    }
-                    if (d.empty()) continue;
-                    const double m = median(d);
-                    if (!(m >= best)) best = m;
+    std::vector<double> d[8];
+    for (int lag = -max_lag; lag <= max_lag; ++lag) {
+        for (auto& v : d) v.clear();
+        for (int f = std::max(0, -lag); f < n && f + lag < n; ++f) {
+            const BodyPose& l = leader[size_t(f)];
+            const BodyPose& p = partner[size_t(f + lag)];
+            for (int swap = 0; swap < 2; ++swap) {
+                glm::dvec3 dot(0.0);
+                for (int j = 0; j < 12; ++j) dot += l[size_t(j)] * p[size_t((swap && j >= 2) ? (j ^ 1) : j)];
+                for (int sign = 0; sign < 4; ++sign) {
+                    const double sl = sign & 1 ? -1 : 1, sf = sign & 2 ? -1 : 1;
+                    const double sum = nl[size_t(f)] + np[size_t(f + lag)] - 2 * (sl * dot.x + dot.y + sf * dot.z);
+                    d[swap * 4 + sign].push_back(std::sqrt(std::max(0.0, sum) / 12));
                 }
             }
+        }
+        for (auto& v : d) {
+            if (v.empty()) continue;
+            const double m = median(v);
+            if (!(m >= best)) best = m;
+        }
+    }
     return best;
 }
 

@@ -1,12 +1,20 @@
 // Synthesis of both dancers for a 3-minute song at 60 fps, on the built-in steps; the counter
 // "x_realtime" is song seconds per second of synthesis on one core (goal: at least 100).
+// Naturalness of that duet against the CMU salsa couples 01-08 (issue 15: at most 2 s), or,
+// without ../shared/mocap, against the duet itself (the counter "cmu_reference" says which).
+#include "bvh.h"
 #include "evaluate.h"
 #include "footplan_convert.h"
 #include "plans.h"
 #include "step_database.h"
+#include "naturalness.h"
 #include "synthesis.h"
 
+#include "test_support.h"
+
 #include <benchmark/benchmark.h>
+
+#include <filesystem>
 
 using namespace duet;
 using namespace duet::stepspace;
@@ -51,6 +59,27 @@ void BM_EvaluateCouple(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_EvaluateCouple)->Unit(benchmark::kMillisecond);
+
+void BM_NaturalnessCouple(benchmark::State& state) {
+    const FootplanResult fr = three_minutes();
+    const StepDatabase db = builtin_database();
+    const Motion l = synthesize(fr.footplan.leader, db), p = synthesize(fr.footplan.partner, db);
+    std::vector<Motion> clips;
+    const std::string dir = test::shared_dir() + "/mocap/";
+    const bool cmu = !test::shared_dir().empty() && std::filesystem::exists(dir + "cmu_60_08_salsa_leader.bvh");
+    for (int i = 1; cmu && i <= 8; ++i) {
+        const std::string nn = "0" + std::to_string(i);
+        clips.push_back(read_bvh(dir + "cmu_60_" + nn + "_salsa_leader.bvh"));
+        clips.push_back(read_bvh(dir + "cmu_61_" + nn + "_salsa_follower.bvh"));
+    }
+    std::vector<Couple> reference;
+    for (size_t i = 0; i + 1 < clips.size(); i += 2) reference.push_back({&clips[i], &clips[i + 1]});
+    if (!cmu) reference.push_back({&l, &p});
+    for (auto _ : state) benchmark::DoNotOptimize(measure_naturalness(std::vector<Couple>{{&l, &p}}, reference).couple.fid_k);
+    state.counters["song_s"] = fr.footplan.leader.duration;
+    state.counters["cmu_reference"] = cmu ? 1 : 0;
+}
+BENCHMARK(BM_NaturalnessCouple)->Unit(benchmark::kMillisecond);
 
 } // namespace
 

@@ -261,7 +261,7 @@ TEST_CASE("copied snippets: a repeated cycle is all copies, a drifting pose none
 TEST_CASE("partner vs the leader's mirror image: a mirror, a lagged copy, another dance") {
     const DancerTrack l = stepping(600, 1);
     const std::vector<CoupleTrack> ref = {{l, mirrored(l)}};
-    CHECK(couple_figures(l, mirrored(l), ref).mirror_rms_cm < 1e-6);
+    CHECK(couple_figures(l, mirrored(l), ref).mirror_rms_cm < 1e-3);
     // The same dance 0.25 s later, turned around and 80 cm away: one of the 8 transforms and a lag within 0.5 s.
     DancerTrack copy = l;
     for (int f = 0; f < copy.frames(); ++f) {
