@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -34,7 +35,8 @@ double frechet_distance(const FeatureRows& a, const FeatureRows& b) {
     const Eigen::MatrixXd S = e1.eigenvectors() * s.asDiagonal() * e1.eigenvectors().transpose();
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> e2(S * C2 * S, Eigen::EigenvaluesOnly);
     const double tr_sqrt = e2.eigenvalues().cwiseMax(0.0).cwiseSqrt().sum();
-    return (mu1 - mu2).squaredNorm() + C1.trace() + C2.trace() - 2 * tr_sqrt;
+    // >= 0 in exact arithmetic; identical sets come out a round-off below.
+    return std::max(0.0, (mu1 - mu2).squaredNorm() + C1.trace() + C2.trace() - 2 * tr_sqrt);
 }
 
 double z_scored_fid(const FeatureRows& sample, const FeatureRows& reference) {
