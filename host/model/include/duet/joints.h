@@ -18,7 +18,7 @@ enum class JointRole {
     Hips,
     LeftThigh, LeftKnee, LeftAnkle, LeftToe,     // thigh = the hip joint that turns the upper leg
     RightThigh, RightKnee, RightAnkle, RightToe,
-    Spine, Chest, Neck, Head,
+    Spine, Chest, Neck, UpperNeck, Head,         // upper neck: CMU Neck1, between Neck and Head
     LeftShoulder, LeftElbow, LeftWrist,          // shoulder = the joint that turns the upper arm
     RightShoulder, RightElbow, RightWrist,
 };
