@@ -8,7 +8,11 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <vector>
 
+#include <unistd.h>
+
+#include "duet/error.h"
 #include "duet/files.h"
 #include "duet/host.h"
 #include "duet/luax.h"
@@ -138,6 +142,44 @@ int duet_now(lua_State* L) {
     return 1;
 }
 
+// duet.path_kind(path): "directory", "file", "other" or nil (nothing there), and whether this
+// process may write there (access(2) W_OK). Scripts check their output folders with it before any
+// work (lua/duet/pipeline.lua check_inputs), so that a bad --out costs nothing.
+int duet_path_kind(lua_State* L) {
+    return lua::guard(L, [&] {
+        std::string path = lua::check_string(L, 1);
+        std::error_code ec;
+        auto status = std::filesystem::status(path, ec);
+        if (ec || !std::filesystem::exists(status)) {
+            lua_pushnil(L);
+            return 1;
+        }
+        lua_pushstring(L, std::filesystem::is_directory(status) ? "directory"
+                          : std::filesystem::is_regular_file(status) ? "file"
+                                                                     : "other");
+        lua_pushboolean(L, access(path.c_str(), W_OK) == 0);
+        return 2;
+    });
+}
+
+// duet.closest_name(name, {known...}): the known name closest to `name` (duet::closest_name in
+// host/core/error.cpp, which the plug-ins' option tables use too), or nil when none is plausible.
+int duet_closest_name(lua_State* L) {
+    return lua::guard(L, [&] {
+        std::string name = lua::check_string(L, 1);
+        lua::check_table(L, 2);
+        std::vector<std::string> known;
+        for (lua_Integer i = 1, n = lua_Integer(lua_rawlen(L, 2)); i <= n; ++i) {
+            if (lua_rawgeti(L, 2, i) == LUA_TSTRING) known.emplace_back(lua_tostring(L, -1));
+            lua_pop(L, 1);
+        }
+        std::string best = closest_name(name, known);
+        if (best.empty()) lua_pushnil(L);
+        else lua_pushlstring(L, best.data(), best.size());
+        return 1;
+    });
+}
+
 void extend_package_path(lua_State* L) {
     std::string lua_dir = Host::share_dir() + "/lua";
     lua_getglobal(L, "package");
@@ -171,7 +213,8 @@ lua_State* open_lua_state(Host& host) {
     extend_package_path(L);
     static const luaL_Reg functions[] = {{"plugins", duet_plugins},     {"log", duet_log},
                                          {"write_file", duet_write_file}, {"make_dirs", duet_make_dirs},
-                                         {"now", duet_now},               {nullptr, nullptr}};
+                                         {"now", duet_now},               {"path_kind", duet_path_kind},
+                                         {"closest_name", duet_closest_name}, {nullptr, nullptr}};
     luaL_newlib(L, functions);
 #ifdef DUET_VERSION
     lua_pushstring(L, DUET_VERSION);

@@ -3,7 +3,7 @@
 // After lua.c: chunks run under a message handler that adds a traceback, and the caller
 // reports the message. The state has the standard libraries, package.path extended with the
 // installed lua/ folder, a searcher that finds plug-in modules, and the global `duet` table
-// (version, plugins(), log(level, message)).
+// (version, plugins(), log(level, message), write_file, make_dirs, now, path_kind, closest_name).
 #pragma once
 
 #include <string>
