@@ -11,7 +11,7 @@
 -- (the type defaults to the default value's type). `--name value` sets a value, `--name`
 -- alone sets a boolean to true and `--no-name` to false. An unknown option, a missing or
 -- malformed value raises an error of class options.UsageError, whose message names the
--- option and lists the valid ones; options.main() turns it into exit status 2.
+-- option and the closest valid one (or lists them); options.main() turns it into exit status 2.
 local M = {}
 
 M.UsageError = setmetatable({}, { __tostring = function() return "duet.options.UsageError" end })
@@ -39,6 +39,15 @@ local function convert(spec, text)
     return v
   end
   return text
+end
+
+-- "unknown option '--sead'; did you mean '--seed'?", or the list of options when no name is
+-- close: the closest name comes from the host's duet.closest_name (host/core/error.cpp), the same
+-- rule the plug-ins' option tables follow.
+local function unknown_option(given, names)
+  local closest = duet and duet.closest_name and given:match("^%-") and duet.closest_name(given, names)
+  if closest then return ("unknown option '%s'; did you mean '%s'?"):format(given, closest) end
+  return ("unknown option '%s'; expected one of: %s"):format(given, table.concat(names, ", "))
 end
 
 -- The help text for a spec list, one option a line.
@@ -71,9 +80,7 @@ function M.parse(args, specs)
       local name = a:match("^%-%-([%w_-]+)$")
       local negated = name and name:match("^no%-(.+)$")
       local spec = name and (by_name[name] or (negated and by_name[negated]))
-      if not spec then
-        usage_error(("unknown option '%s'; expected one of: %s"):format(a, table.concat(names, ", ")))
-      end
+      if not spec then usage_error(unknown_option(a, names)) end
       if kind_of(spec) == "boolean" then
         values[spec[1]] = not (negated and by_name[negated] == spec)
       else
@@ -88,12 +95,12 @@ function M.parse(args, specs)
 end
 
 -- Runs body(values) with parsed options: --help prints the help and exits 0; a usage error
--- prints its message and the help to standard error and exits 2; other errors propagate.
+-- prints its one-line message to standard error and exits 2; other errors propagate.
 function M.main(args, specs, program, body)
   local ok, values = pcall(M.parse, args, specs)
   if not ok then
     if getmetatable(values) == UsageError then
-      io.stderr:write("duet: ", values.message, "\n", M.help(specs, program), "\n")
+      io.stderr:write("duet: ", values.message, " (duet ", program or "script.lua", " --help lists the options)\n")
       os.exit(2, true)
     end
     error(values, 0)
