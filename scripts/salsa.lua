@@ -7,7 +7,8 @@
 -- to footplans, synthesizes both dancers (from the built-in example steps, or the BVH clips in
 -- --mocap), joins their hands, writes out/leader.bvh and out/partner.bvh, renders out/duet.mp4
 -- with the music (or opens the window with --view), and writes out/report.md.
--- A missing input or an unknown option: a message, exit status 2, nothing written.
+-- A mistake in the command line or an input file (a missing or unreadable song, rules or moves,
+-- an --out that cannot be a folder, an unknown option): one line, exit status 2, nothing written.
 local options = require "duet.options"
 local pipeline = require "duet.pipeline"
 local report = require "duet.report"
@@ -24,15 +25,31 @@ local specs = {
   { "video", true, "render out/duet.mp4 (--no-video skips it)" },
 }
 
+-- A mistake in what the user gave: one line and exit status 2 (the traceback too under
+-- DUET_LOG=debug, for a bug report). Errors after the inputs are loaded are duet's own: they
+-- propagate, and the host prints them with their traceback and exits 1 (host/app/main.cpp).
+local function usage_failure(lines, traceback)
+  io.stderr:write("duet: ", table.concat(lines, "\nduet: "), "\n")
+  if traceback and os.getenv("DUET_LOG") == "debug" then io.stderr:write(traceback, "\n") end
+  os.exit(2, true)
+end
+
+local function first_line(message)
+  return (tostring(message):match("^[^\n]*"))
+end
+
 options.main(arg, specs, "scripts/salsa.lua", function(opts)
   for k, v in pairs(d) do
     if opts[k] == nil then opts[k] = v end
   end
   local problems = pipeline.check_inputs(opts)
-  if #problems > 0 then
-    io.stderr:write("duet: ", table.concat(problems, "\nduet: "), "\n")
-    os.exit(2, true)
-  end
-  local results = pipeline.run(opts)
+  if #problems > 0 then usage_failure(problems) end
+  local traceback
+  local ok, inputs = xpcall(pipeline.load_inputs, function(e)
+    traceback = debug.traceback(tostring(e), 2)
+    return e
+  end, opts)
+  if not ok then usage_failure({ first_line(inputs) }, traceback) end
+  local results = pipeline.run(opts, nil, inputs)
   print(report.summary(results))
 end)

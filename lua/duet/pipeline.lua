@@ -41,8 +41,39 @@ local function exists(path)
   return false
 end
 
--- Checks that every input named by `opts` exists before anything is written; returns a list
--- of problems (empty when all is well).
+-- The nearest folder above `path` that exists ("." for a relative path with none).
+local function existing_parent(path)
+  local p = path:gsub("/+$", "")
+  repeat
+    local up = p:match("^(.*)/[^/]*$")
+    if not up then return "." end
+    p = up == "" and "/" or up
+  until p == "/" or duet.path_kind(p)
+  return p
+end
+
+-- Why `dir` cannot take the outputs, or nil: it must be a writable folder, or be creatable in
+-- the nearest existing folder above it.
+function M.output_dir_problem(dir)
+  local kind, writable = duet.path_kind(dir)
+  if kind == "directory" then
+    return not writable and ("--out %s: the folder is not writable"):format(dir) or nil
+  elseif kind then
+    return ("--out %s: a %s is there, not a folder"):format(dir, kind == "file" and "file" or "special file")
+  end
+  local parent = existing_parent(dir)
+  local parent_kind, parent_writable = duet.path_kind(parent)
+  if parent_kind ~= "directory" then
+    return ("--out %s: cannot make the folder: %s is not a folder"):format(dir, parent)
+  elseif not parent_writable then
+    return ("--out %s: cannot make the folder: %s is not writable"):format(dir, parent)
+  end
+  return nil
+end
+
+-- Checks that every input named by `opts` exists and that the output folder can take the
+-- results, before anything is read or written; returns a list of problems (empty when all is
+-- well).
 function M.check_inputs(opts)
   local problems = {}
   for _, key in ipairs { "song", "rules", "moves" } do
@@ -53,7 +84,35 @@ function M.check_inputs(opts)
   if opts.mocap and #M.mocap_files(opts.mocap) == 0 then
     problems[#problems + 1] = ("--mocap %s: no .bvh files there"):format(opts.mocap)
   end
+  if opts.out then problems[#problems + 1] = M.output_dir_problem(opts.out) end
   return problems
+end
+
+-- Reads and checks every input of the main job, writing nothing: { song, rules, moves, db,
+-- seconds }. Any error here comes from what the user gave (a file that is not what its option
+-- says, a typo in the XML, rules naming moves the moves file lacks), so scripts/salsa.lua reports
+-- its first line as a usage error; errors after it are duet's own.
+function M.load_inputs(opts)
+  local t0 = duet.now()
+  local danceplan = require "danceplan"
+  local inputs = {}
+  inputs.song = M.load_song(opts.song)
+  inputs.rules = danceplan.load_rules(opts.rules)
+  inputs.moves = danceplan.load_moves(opts.moves)
+  if #inputs.song:beats() == 0 then error(("--song %s: no beats found in it"):format(opts.song), 0) end
+  -- Rules and moves that do not fit each other (a move name misspelt in one of them, a moves
+  -- file without moves) are the user's too: danceplan.generate would refuse them later.
+  local errors = {}
+  for _, p in ipairs(danceplan.lint(inputs.rules, inputs.moves)) do
+    if p.severity == "error" then errors[#errors + 1] = p.message end
+  end
+  if #errors > 0 then
+    local more = #errors > 1 and (" (and %d more errors; `danceplan.lint` lists them)"):format(#errors - 1) or ""
+    error(errors[1] .. more .. "\n  " .. table.concat(errors, "\n  "), 0)
+  end
+  inputs.db = M.database(opts.mocap)
+  inputs.seconds = duet.now() - t0
+  return inputs
 end
 
 -- The .bvh files of a folder, sorted (so the database, and the result, never depend on the
@@ -126,15 +185,18 @@ end
 
 -- The whole job: opts as from M.defaults(); `log` writes progress (default: standard output).
 -- Returns a table of everything it made and the paths it wrote.
-function M.run(opts, log)
+-- `inputs` are those of M.load_inputs(opts), loaded here when not given.
+function M.run(opts, log, inputs)
   log = log or function(s) io.stdout:write(s) io.stdout:flush() end
   local r = { options = opts, files = {}, started = duet.now() }
   local out = opts.out
   local function path(name) return out .. "/" .. name end
 
-  r.song = stage(log, "song", function() return M.load_song(opts.song) end)
+  inputs = inputs or M.load_inputs(opts)
+  log(("%-28s %.2f s\n"):format(opts.mocap and "inputs (mocap steps) ..." or "inputs (built-in steps) ...", inputs.seconds))
+  r.song, r.db = inputs.song, inputs.db
   r.plan, r.rules, r.moves = stage(log, "danceplan", function()
-    return M.plan { song = r.song, rules = opts.rules, moves = opts.moves, seed = opts.seed }
+    return M.plan { song = r.song, rules = inputs.rules, moves = inputs.moves, seed = opts.seed }
   end)
   r.check = r.plan:check(r.rules, r.moves)
   duet.make_dirs(out)
@@ -156,9 +218,6 @@ function M.run(opts, log)
   r.files[#r.files + 1] = path "leader.footplan.csv"
   r.files[#r.files + 1] = path "partner.footplan.csv"
 
-  r.db = stage(log, opts.mocap and "step database (mocap)" or "step database (built-in)", function()
-    return M.database(opts.mocap)
-  end)
   r.leader, r.partner, r.synthesis = stage(log, "synthesis", function()
     return M.synthesize(r.fl, r.fp, r.db, opts)
   end)

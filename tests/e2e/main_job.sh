@@ -33,21 +33,54 @@ cmp -s "$tmp/b/report.md" "$tmp/b2/report.md" || fail "report.md differs between
 "$duet" scripts/salsa.lua --out "$tmp/c" --seed 8 --no-video > /dev/null 2>&1 || fail "seed 8 failed"
 cmp -s "$tmp/a/danceplan.xml" "$tmp/c/danceplan.xml" && fail "seeds 7 and 8 gave the same plan"
 
-# 3. Usage errors: a clear message, exit status 2, nothing written.
+# 3. Usage errors: every mistake in the command line or an input file exits 2 with one line on
+# standard error (no traceback), before anything is written. Each case: NAME, the expected
+# message, then the arguments after --out.
+bad=$tmp/bad
+mkdir -p "$bad"
+head -c 4096 /dev/zero | { printf 'RIFF\x24\x10\x00\x00WAVEfmt '; cat; } > "$bad/song.mid"   # a WAV renamed .mid
+sed 's|<Edge Type="Rumba" />|<Edge Type="Rumba" /|' media/salsa/rules.xml > "$bad/rules.xml"  # a typo in the XML
+grep -q '<Edge Type="Rumba" />' "$bad/rules.xml" && fail "the rules typo was not made"
+: > "$bad/moves.xml"                                                                     # an empty moves file
+echo "not a folder" > "$bad/out-file"                                                   # an --out that is a file
+usage_case() {  # NAME MESSAGE ARGS...
+  local name=$1 message=$2 out="$tmp/u-$1"
+  shift 2
+  set +e
+  "$duet" scripts/salsa.lua --out "$out" "$@" > "$tmp/u-$name.log" 2>&1
+  local status=$?
+  set -e
+  [ $status -eq 2 ] || { cat "$tmp/u-$name.log"; fail "$name: exited $status, not 2"; }
+  grep -qF -- "$message" "$tmp/u-$name.log" || fail "$name: unclear message: $(cat "$tmp/u-$name.log")"
+  [ "$(wc -l < "$tmp/u-$name.log")" -eq 1 ] || fail "$name: more than one line: $(cat "$tmp/u-$name.log")"
+  [ -e "$out" ] && fail "$name: still wrote $out"
+  return 0
+}
+usage_case missing-song "no-such-song.mid: no such file" --song "$tmp/no-such-song.mid"
+usage_case unknown-option "unknown option '--sead'; did you mean '--seed'?" --sead 7
+usage_case wav-as-midi "$bad/song.mid" --song "$bad/song.mid"
+usage_case rules-typo "$bad/rules.xml" --rules "$bad/rules.xml"
+usage_case empty-moves "$bad/moves.xml" --moves "$bad/moves.xml"
+usage_case no-mocap "no .bvh files there" --mocap "$bad"
+usage_case bad-seed "--seed: an integer expected, got 'x'" --seed x
+# An --out that is a file: checked before any work, and the file is left as it was.
 set +e
-"$duet" scripts/salsa.lua --out "$tmp/d" --song "$tmp/no-such-song.mid" > "$tmp/d.log" 2>&1
+"$duet" scripts/salsa.lua --out "$bad/out-file" > "$tmp/u-out-file.log" 2>&1
 status=$?
 set -e
-[ $status -eq 2 ] || fail "a missing song exited $status, not 2"
-grep -q "no-such-song.mid: no such file" "$tmp/d.log" || fail "a missing song: unclear message: $(cat "$tmp/d.log")"
-[ -e "$tmp/d" ] && fail "a missing song still wrote $tmp/d"
+[ $status -eq 2 ] || { cat "$tmp/u-out-file.log"; fail "an --out that is a file exited $status, not 2"; }
+grep -qF "out-file: a file is there, not a folder" "$tmp/u-out-file.log" || fail "an --out file: unclear message: $(cat "$tmp/u-out-file.log")"
+[ "$(wc -l < "$tmp/u-out-file.log")" -eq 1 ] || fail "an --out file: more than one line"
+grep -q "^song\|^inputs\|^danceplan" "$tmp/u-out-file.log" && fail "an --out file: work began before the check"
+[ "$(cat "$bad/out-file")" = "not a folder" ] || fail "an --out file was changed"
+# The traceback is there for a bug report under DUET_LOG=debug, and only there.
 set +e
-"$duet" scripts/salsa.lua --out "$tmp/e" --sead 7 > "$tmp/e.log" 2>&1
+DUET_LOG=debug "$duet" scripts/salsa.lua --out "$tmp/u-debug" --rules "$bad/rules.xml" > "$tmp/u-debug.log" 2>&1
 status=$?
 set -e
-[ $status -eq 2 ] || fail "an unknown option exited $status, not 2"
-grep -q "unknown option '--sead'" "$tmp/e.log" || fail "an unknown option: unclear message: $(cat "$tmp/e.log")"
-[ -e "$tmp/e" ] && fail "an unknown option still wrote $tmp/e"
+[ $status -eq 2 ] || fail "DUET_LOG=debug: a bad rules file exited $status, not 2"
+grep -q "stack traceback" "$tmp/u-debug.log" || fail "DUET_LOG=debug: no traceback: $(cat "$tmp/u-debug.log")"
+grep -q "stack traceback" "$tmp/u-rules-typo.log" && fail "a traceback without DUET_LOG=debug"
 
 # 4. The real salsa examples, when the CMU clips are there.
 if [ -n "$shared" ] && [ -d "$shared/mocap" ]; then
