@@ -210,7 +210,6 @@ void show(Couple couple, const ShowOptions& o) {
             Couple fresh = s.couple;
             std::string error;
             if (o.regenerate(uint64_t(s.panel.seed), s.panel.ik, fresh, error)) {
-                fresh.finish();
                 s.couple = std::move(fresh);
                 s.t = 0;
                 s.seek = true;

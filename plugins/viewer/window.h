@@ -17,8 +17,9 @@ struct ShowOptions {
     bool music = true;
     uint64_t seed = 1;               // shown in the panel, handed to regenerate
     bool ik = true;                  // shown in the panel, handed to regenerate
-    // Called by the panel's Regenerate button: fills `out` (leader, partner, plan) or returns
-    // false with a message. Empty: the button is disabled.
+    // Called by the panel's Regenerate button: fills `out` (leader, partner, plan) and finishes
+    // it (Couple::finish, footprints included), or returns false with a message. Empty: the
+    // button is disabled.
     std::function<bool(uint64_t seed, bool ik, Couple& out, std::string& error)> regenerate;
     double close_after = -1;         // seconds of wall clock, then close (for tests; < 0: never)
     bool autoplay = false;           // start playing at once

@@ -212,7 +212,9 @@ int l_mannequin(lua_State* L) {
 }
 
 // The regenerate callback for the window: calls the Lua function with (seed, ik) and expects
-// (leader, partner, plan) back. Runs inside show(), i.e. inside l_show's guard.
+// (leader, partner, plan [, {leader_footplan, partner_footplan}]) back; the footprints come from
+// the footplans when given (as couple_from's do), else from the plan. Runs inside show(), i.e.
+// inside l_show's guard.
 struct Regenerate {
     lua_State* L;
     int ref;
@@ -220,22 +222,35 @@ struct Regenerate {
         lua_rawgeti(L, LUA_REGISTRYINDEX, ref);
         lua_pushinteger(L, lua_Integer(seed));
         lua_pushboolean(L, ik);
-        if (lua_pcall(L, 2, 3, 0) != LUA_OK) {
+        if (lua_pcall(L, 2, 4, 0) != LUA_OK) {
             error = lua_tostring(L, -1) ? lua_tostring(L, -1) : "error in regenerate";
             lua_pop(L, 1);
             return false;
         }
-        auto leader = lua::test_object<Motion>(L, -3, kMotion);
-        auto partner = lua::test_object<Motion>(L, -2, kMotion);
-        auto plan = lua::test_object<DancePlan>(L, -1, kPlan);
-        lua_pop(L, 3);
-        if (!leader || !partner) {
-            error = "regenerate must return leader, partner (duet.Motion) and optionally plan (duet.DancePlan)";
+        auto leader = lua::test_object<Motion>(L, -4, kMotion);
+        auto partner = lua::test_object<Motion>(L, -3, kMotion);
+        auto plan = lua::test_object<DancePlan>(L, -2, kPlan);
+        Footplan footplan;
+        bool have_footplans = lua_istable(L, -1) && lua_rawlen(L, -1) == 2;
+        DancerFootplan* parts[2] = {&footplan.leader, &footplan.partner};
+        for (int i = 0; have_footplans && i < 2; ++i) {
+            lua_rawgeti(L, -1, i + 1);
+            auto fp = lua::test_object<DancerFootplan>(L, -1, kFootplan);
+            lua_pop(L, 1);
+            if (fp) *parts[i] = *fp;
+            else have_footplans = false;
+        }
+        bool bad_footplans = !lua_isnil(L, -1) && !have_footplans;
+        lua_pop(L, 4);
+        if (!leader || !partner || bad_footplans) {
+            error = "regenerate must return leader, partner (duet.Motion), optionally plan (duet.DancePlan) and "
+                    "{leader, partner} of duet.Footplan";
             return false;
         }
         out.leader = leader;
         out.partner = partner;
         if (plan) out.plan = plan;
+        out.finish(have_footplans ? &footplan : nullptr);
         return true;
     }
 };
