@@ -41,6 +41,13 @@ foreach(t ${DUET_LUA_TESTS})
   duet_add_lua_test(${t})
 endforeach()
 
+# The main job's window again under Xvfb (tests/unit/viewer/run_headless.sh), so that its
+# window part runs where plain lua.pipeline_view skips it for want of a display.
+add_test(NAME lua.pipeline_view_window
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/viewer/run_headless.sh $<TARGET_FILE:duet> tests/lua/pipeline_view.lua
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(lua.pipeline_view_window PROPERTIES ENVIRONMENT "${DUET_TEST_ENV}" SKIP_RETURN_CODE 77)
+
 add_subdirectory(plugins)
 # DUET_TEST_AREAS picks a subset of tests/unit/<area> and tests/bench/<area> (default: all).
 set(DUET_TEST_AREAS "" CACHE STRING "The tests/unit and tests/bench areas to build (empty: all)")

@@ -174,6 +174,19 @@ function M.evaluate(leader, partner, fl, fp, song)
   return require("stepspace").evaluate { leader = leader, partner = partner, footplans = { fl, fp }, song = song }
 end
 
+-- The window's Regenerate button (viewer.show's regenerate): a new plan for `seed` from the
+-- run's own song, rules, moves and step database (`r` as M.run makes it), made with the run's
+-- options, the hands joined when `ik`; returns leader, partner, plan and the footplans.
+function M.regenerator(r, opts)
+  return function(seed, ik)
+    local plan = M.plan { song = r.song, rules = r.rules, moves = r.moves, seed = seed }
+    local fl, fp = M.footplans(plan, r.song, opts)
+    local leader, partner = M.synthesize(fl, fp, r.db, opts)
+    if ik then M.join_hands(leader, partner, plan, opts) end
+    return leader, partner, plan, { fl, fp }
+  end
+end
+
 -- Runs one stage, printing its name and how long it took.
 local function stage(log, name, fn)
   local t0 = duet.now()
@@ -252,7 +265,9 @@ function M.run(opts, log, inputs)
   r.files[#r.files + 1] = path "duet.png"
 
   if opts.view then
-    local o = {}
+    -- The panel shows the plan's seed and regenerates with this run's inputs; close_after
+    -- (seconds) is for tests of the window.
+    local o = { seed = opts.seed, regenerate = M.regenerator(r, opts), close_after = opts.close_after }
     for k, v in pairs(couple) do o[k] = v end
     viewer.show(o)
   elseif opts.video then
