@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "duet/error.h"
 #include "duet/host.h"
 #include "duet/lua_host.h"
 #include "repl.h"
@@ -76,7 +77,8 @@ bool parse(int argc, char** argv, CommandLine& cl, std::string& error) {
             cl.script = i;
             return true;
         } else {
-            error = "unknown option '" + a + "'";
+            std::string closest = duet::closest_name(a, {"--plugins", "--plugin-path", "--version", "--help"});
+            error = "unknown option '" + a + "'" + (closest.empty() ? "" : "; did you mean '" + closest + "'?");
             return false;
         }
     }
@@ -112,6 +114,38 @@ int list_plugins(duet::Host& host) {
     return failures ? 1 : 0;
 }
 
+// Runs what the command line asks for; returns the exit status.
+int run(lua_State* L, int argc, char** argv, const CommandLine& cl) {
+    set_arg_table(L, argc, argv, cl.script);
+    for (const auto& chunk : cl.chunks)
+        if (duet::run_string(L, chunk, "=(command line)") != LUA_OK) return 1;
+    if (cl.script) {
+        if (duet::run_file(L, argv[cl.script]) != LUA_OK) return 1;
+    }
+    bool ran_something = cl.script || !cl.chunks.empty();
+    if (cl.interactive) return duet::app::repl(L);
+    if (!ran_something) {
+        if (isatty(STDIN_FILENO)) return duet::app::repl(L);
+        return duet::run_file(L, "-") == LUA_OK ? 0 : 1;
+    }
+    return 0;
+}
+
+struct Startup {
+    int argc;
+    char** argv;
+    const CommandLine* cl;
+    int exit_status;
+};
+
+// The script, the chunks and the REPL, called through lua_pcall by main().
+int protected_main(lua_State* L) {
+    auto& s = *static_cast<Startup*>(lua_touserdata(L, 1));
+    lua_settop(L, 0);
+    s.exit_status = run(L, s.argc, s.argv, *s.cl);
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -137,17 +171,16 @@ int main(int argc, char** argv) {
     }
     if (cl.list_plugins) return list_plugins(host);
 
-    set_arg_table(L, argc, argv, cl.script);
-    for (const auto& chunk : cl.chunks)
-        if (duet::run_string(L, chunk, "=(command line)") != LUA_OK) return 1;
-    if (cl.script) {
-        if (duet::run_file(L, argv[cl.script]) != LUA_OK) return 1;
+    // Everything that touches the state runs protected, as lua.c's pmain: an error raised
+    // outside any chunk (out of memory building `arg`, say) is reported instead of aborting
+    // through Lua's panic function.
+    Startup startup{argc, argv, &cl, 0};
+    lua_pushcfunction(L, protected_main);
+    lua_pushlightuserdata(L, &startup);
+    int status = lua_pcall(L, 1, 0, 0);
+    if (status != LUA_OK) {
+        duet::report(L, status);
+        return 1;
     }
-    bool ran_something = cl.script || !cl.chunks.empty();
-    if (cl.interactive) return duet::app::repl(L);
-    if (!ran_something) {
-        if (isatty(STDIN_FILENO)) return duet::app::repl(L);
-        return duet::run_file(L, "-") == LUA_OK ? 0 : 1;
-    }
-    return 0;
+    return startup.exit_status;
 }
