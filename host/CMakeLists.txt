@@ -12,7 +12,7 @@ target_include_directories(libduet PUBLIC
 target_link_libraries(libduet PUBLIC PkgConfig::LUA PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(libduet PRIVATE DUET_VERSION="${PROJECT_VERSION}")
 
-add_executable(duet app/main.cpp app/repl.cpp)
+add_executable(duet app/main.cpp app/repl.cpp app/completion.cpp app/interrupt.cpp)
 target_link_libraries(duet PRIVATE libduet PkgConfig::LIBEDIT)
 target_compile_definitions(duet PRIVATE DUET_VERSION="${PROJECT_VERSION}")
 set_target_properties(duet PROPERTIES BUILD_RPATH "$ORIGIN/../lib" INSTALL_RPATH "$ORIGIN/../lib")

@@ -1,5 +1,6 @@
 // The REPL: like lua's — `return <line>` first, continued input for incomplete chunks,
-// errors printed and the loop goes on, history in ~/.duet_history. Line editing comes from
+// errors printed and the loop goes on, Ctrl-C interrupts the running chunk (interrupt.h), Tab
+// completes names (completion.h), history in ~/.duet_history. Line editing comes from
 // libedit's readline-compatible interface (GNU readline is GPL; duet is MIT).
 #include "repl.h"
 
@@ -13,7 +14,9 @@
 
 #include <editline/readline.h>
 
+#include "completion.h"
 #include "duet/lua_host.h"
+#include "interrupt.h"
 
 namespace duet::app {
 namespace {
@@ -100,6 +103,7 @@ int repl(lua_State* L) {
     bool tty = isatty(STDIN_FILENO);
     if (tty) {
         using_history();
+        install_completion(L);
         if (!history.empty()) read_history(history.c_str());
     }
     for (;;) {
@@ -111,7 +115,7 @@ int repl(lua_State* L) {
             add_history(entered.c_str());
             if (!history.empty()) write_history(history.c_str());
         }
-        if (status == LUA_OK) status = call_with_traceback(L, 0, LUA_MULTRET);
+        if (status == LUA_OK) status = call_interruptible(L, 0, LUA_MULTRET);
         if (status == LUA_OK)
             print_results(L);
         else

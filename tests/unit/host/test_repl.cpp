@@ -119,3 +119,60 @@ TEST_CASE("the REPL evaluates, continues, survives errors and exits on Ctrl-D") 
     CHECK(t.exit_status() == 0);
     CHECK(std::filesystem::exists(t.home() + "/.duet_history"));
 }
+
+TEST_CASE("Tab completes globals, table fields and methods") {
+    if (!std::getenv("DUET_EXE")) {
+        MESSAGE("DUET_EXE is not set: run through ctest");
+        return;
+    }
+    Terminal t;
+    REQUIRE(t.wait_for("> "));
+    t.send("string.fo\t");
+    CHECK(t.wait_for("string.format"));
+    t.send("('%d', 7)\n");  // the completed name is really on the line: it runs
+    CHECK(t.wait_for("7\r\n"));
+    REQUIRE(t.wait_for("> "));
+    // A method of a value held in a global: its metatable's __index, with the "(" of a call.
+    t.send("s = 'abc'\n");
+    REQUIRE(t.wait_for("> "));
+    t.send("return s:up\t");
+    CHECK(t.wait_for("s:upper("));
+    t.send(")\n");
+    CHECK(t.wait_for("ABC\r\n"));
+    REQUIRE(t.wait_for("> "));
+    // A method of a duet class whose __index is a function (fields beside methods).
+    t.send("song = require('midi').load('media/songs/salsa.mid')\n");
+    REQUIRE(t.wait_for("> "));
+    t.send("return song:ti\t");
+    CHECK(t.wait_for("song:time_at_beat("));
+    t.send("1)\n");
+    CHECK(t.wait_for("0.0\r\n"));
+    REQUIRE(t.wait_for("> "));
+    // A global.
+    t.send("return type(ipai\t");
+    CHECK(t.wait_for("ipairs"));
+    t.send(")\n");
+    CHECK(t.wait_for("function\r\n"));
+    REQUIRE(t.wait_for("> "));
+    t.send("\x04");
+    CHECK(t.exit_status() == 0);
+}
+
+TEST_CASE("Ctrl-C interrupts a running chunk and the REPL goes on") {
+    if (!std::getenv("DUET_EXE")) {
+        MESSAGE("DUET_EXE is not set: run through ctest");
+        return;
+    }
+    Terminal t;
+    REQUIRE(t.wait_for("> "));
+    t.send("while true do end\n");
+    usleep(300000);  // let the loop start
+    t.send("\x03");  // Ctrl-C: the terminal sends SIGINT
+    CHECK(t.wait_for("interrupted!"));
+    REQUIRE(t.wait_for("> "));
+    t.send("return 6 * 7\n");
+    CHECK(t.wait_for("42\r\n"));  // the state is still good
+    REQUIRE(t.wait_for("> "));
+    t.send("\x04");
+    CHECK(t.exit_status() == 0);
+}

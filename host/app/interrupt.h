@@ -1,0 +1,13 @@
+// Ctrl-C while a chunk runs: "interrupted!" raised inside it, as lua.c does (laction/lstop).
+#pragma once
+
+struct lua_State;
+
+namespace duet::app {
+
+// duet::call_with_traceback (duet/lua_host.h) with SIGINT turned into a Lua error
+// "interrupted!" at the next Lua instruction, call or return. A second Ctrl-C before that (a
+// long C++ call that never returns to Lua) ends the program, as it would without this.
+int call_interruptible(lua_State* L, int nargs, int nresults);
+
+} // namespace duet::app
