@@ -20,7 +20,9 @@ void quiet_fluidsynth() {
     static bool done = false;
     if (done) return;
     done = true;
+    if (audio_debug()) return;
     for (int level : {FLUID_PANIC, FLUID_ERR, FLUID_WARN, FLUID_INFO, FLUID_DBG}) fluid_set_log_function(level, nullptr, nullptr);
+    quiet_audio_drivers();  // after the first FluidSynth call, which loaded libfluidsynth and its libasound
 }
 
 namespace {

@@ -10,9 +10,13 @@ namespace duet::viewer {
 // The soundfont to use: $DUET_SOUNDFONT, else /usr/share/sounds/sf2/FluidR3_GM.sf2; "" if neither exists.
 std::string default_soundfont();
 
-// Turns FluidSynth's own logging off (once): it prints to stderr, and the viewer reports
-// failures itself.
+// Turns FluidSynth's own logging and its audio drivers' messages off (once; both stay on under
+// DUET_LOG=debug): they print to stderr, and the viewer reports failures itself, in one line.
 void quiet_fluidsynth();
+// True under DUET_LOG=debug, when the drivers may speak.
+bool audio_debug();
+// Silences libasound's error messages (quiet_drivers.cpp); call once libfluidsynth is loaded.
+void quiet_audio_drivers();
 
 // Renders a MIDI file to a 44.1 kHz float WAV at `wav_path` (written in place: callers pass a
 // temporary name). Throws duet::Error naming the file that failed.

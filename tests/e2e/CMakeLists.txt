@@ -16,3 +16,8 @@ foreach(mode builtin mocap)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR} ${DUET_SHARED_DIR} ${mode})
   set_tests_properties(e2e.golden_${mode} PROPERTIES LABELS no-sanitizer SKIP_RETURN_CODE 77 TIMEOUT 600)
 endforeach()
+
+# The window's sound without driver noise on standard error (under Xvfb; skipped without it).
+add_test(NAME e2e.quiet_audio
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/quiet_audio.sh $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e.quiet_audio PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
