@@ -85,6 +85,11 @@ function M.check_inputs(opts)
     problems[#problems + 1] = ("--mocap %s: no .bvh files there"):format(opts.mocap)
   end
   if opts.out then problems[#problems + 1] = M.output_dir_problem(opts.out) end
+  -- GLFW needs a display for the window: without one, --view would fail after all the work.
+  local function set(name) return (os.getenv(name) or "") ~= "" end
+  if opts.view and not (set "DISPLAY" or set "WAYLAND_DISPLAY") then
+    problems[#problems + 1] = "--view: no display to open the window on (DISPLAY is not set; try xvfb-run, or leave --view out)"
+  end
   return problems
 end
 

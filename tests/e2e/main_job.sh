@@ -73,6 +73,14 @@ grep -qF "out-file: a file is there, not a folder" "$tmp/u-out-file.log" || fail
 [ "$(wc -l < "$tmp/u-out-file.log")" -eq 1 ] || fail "an --out file: more than one line"
 grep -q "^song\|^inputs\|^danceplan" "$tmp/u-out-file.log" && fail "an --out file: work began before the check"
 [ "$(cat "$bad/out-file")" = "not a folder" ] || fail "an --out file was changed"
+# --view without a display: refused before any work, not after it.
+set +e
+env -u DISPLAY -u WAYLAND_DISPLAY "$duet" scripts/salsa.lua --out "$tmp/u-view" --view > "$tmp/u-view.log" 2>&1
+status=$?
+set -e
+[ $status -eq 2 ] || { cat "$tmp/u-view.log"; fail "--view without a display exited $status, not 2"; }
+grep -qF -- "--view: no display" "$tmp/u-view.log" || fail "--view without a display: unclear message: $(cat "$tmp/u-view.log")"
+[ -e "$tmp/u-view" ] && fail "--view without a display still wrote $tmp/u-view"
 # The traceback is there for a bug report under DUET_LOG=debug, and only there.
 set +e
 DUET_LOG=debug "$duet" scripts/salsa.lua --out "$tmp/u-debug" --rules "$bad/rules.xml" > "$tmp/u-debug.log" 2>&1
