@@ -8,6 +8,7 @@
 
 #include "duet/error.h"
 #include "duet/files.h"
+#include "duet/interrupt.h"
 
 #include <chrono>
 #include <cmath>
@@ -134,6 +135,7 @@ RenderResult render(const Couple& c, const RenderOptions& o) {
     Image frame;
     auto last_report = start;
     for (int i = 0; i < n; ++i) {
+        throw_if_interrupted();  // Ctrl-C in the REPL; the encoder and temporary files clean up
         double t = o.from + i / o.fps;
         h.draw(c, t, o, frame);
         if (encoder) encoder->write(frame);

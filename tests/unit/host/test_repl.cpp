@@ -176,3 +176,33 @@ TEST_CASE("Ctrl-C interrupts a running chunk and the REPL goes on") {
     t.send("\x04");
     CHECK(t.exit_status() == 0);
 }
+
+TEST_CASE("Ctrl-C interrupts a long C++ call (viewer.render's frames) once, and the REPL goes on") {
+    if (!std::getenv("DUET_EXE")) {
+        MESSAGE("DUET_EXE is not set: run through ctest");
+        return;
+    }
+    Terminal t;
+    REQUIRE(t.wait_for("> "));
+    t.send("viewer = require 'viewer'; m = viewer.mannequin{seconds = 600}\n");
+    REQUIRE(t.wait_for("> "));
+    // Without an OpenGL context the render fails at once and says so: then there is nothing to test.
+    t.send("ok, e = pcall(viewer.render, {leader = m, frames = os.getenv('HOME') .. '/f', size = {64, 36}, quiet = true})"
+           " print('render:', ok, e)\n");
+    usleep(1500000);  // 18000 frames: minutes of work, well under way
+    t.send("\x03");
+    REQUIRE(t.wait_for("render:\t"));  // the output, not the echo of the line
+    REQUIRE(t.wait_for("\r\n"));
+    if (t.output().find("cannot create an OpenGL") != std::string::npos) {
+        MESSAGE("no OpenGL context: skipped");
+        return;
+    }
+    CHECK(t.output().find("render:\tfalse\tinterrupted!") != std::string::npos);  // from the frame loop, caught by the pcall
+    REQUIRE(t.wait_for("> "));
+    t.send("return 'after'\n");  // no second "interrupted!" from the Lua hook
+    CHECK(t.wait_for("after\r\n"));
+    CHECK(t.output().find("interrupted!", t.output().find("render:\tfalse\tinterrupted!") + 20) == std::string::npos);
+    REQUIRE(t.wait_for("> "));
+    t.send("\x04");
+    CHECK(t.exit_status() == 0);
+}
