@@ -95,6 +95,8 @@ char** complete(const char* text, int, int) {
 } // namespace
 
 std::vector<std::string> completions(lua_State* L, const std::string& expression) {
+    // ".b" is the end of "a[1].b" or "f().b": a value no name path reaches, so nothing to offer.
+    if (!expression.empty() && (expression[0] == '.' || expression[0] == ':')) return {};
     size_t cut = expression.find_last_of(".:");
     std::string partial = cut == std::string::npos ? expression : expression.substr(cut + 1);
     std::string head = cut == std::string::npos ? std::string() : expression.substr(0, cut + 1);
