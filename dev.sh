@@ -13,7 +13,7 @@ PACKAGES=(
   liblua5.4-dev libtinyxml2-dev libglm-dev libedit-dev doctest-dev libbenchmark-dev
   libglfw3-dev libgl-dev libgl1-mesa-dri libegl-dev libimgui-dev libstb-dev libpng-dev
   libsndfile1-dev libfluidsynth-dev fluidsynth fluid-soundfont-gm
-  ffmpeg xvfb xauth
+  ffmpeg xvfb xauth xdotool
   clang libclang-rt-14-dev
 )
 

@@ -21,3 +21,9 @@ endforeach()
 add_test(NAME e2e.quiet_audio
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/quiet_audio.sh $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e.quiet_audio PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# The main job's window clicked under Xvfb with xdotool: the seed field and Regenerate (skipped
+# without them).
+add_test(NAME e2e.view_regenerate
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_regenerate.sh $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e.view_regenerate PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
