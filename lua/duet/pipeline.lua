@@ -188,7 +188,7 @@ function M.regenerator(r, opts)
     local plan = M.plan { song = r.song, rules = r.rules, moves = r.moves, seed = seed }
     local fl, fp = M.footplans(plan, r.song, opts)
     local leader, partner = M.synthesize(fl, fp, r.db, opts)
-    if ik then M.join_hands(leader, partner, plan, opts) end
+    if ik then M.join_hands(leader, partner, plan, opts, r.song) end
     return leader, partner, plan, { fl, fp }
   end
 end

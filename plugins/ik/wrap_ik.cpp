@@ -2,11 +2,11 @@
 // Vectors are Lua arrays {x, y, z} (cm), quaternions {w, x, y, z}, angles radians.
 #include "arm.h"
 #include "hands.h"
-#include "leg.h"
 
 #include "duet/danceplan.h"
 #include "duet/luax.h"
 #include "duet/motion.h"
+#include "duet/two_bone.h"
 
 #include <cmath>
 #include <memory>

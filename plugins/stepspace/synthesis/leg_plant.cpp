@@ -236,10 +236,9 @@ PlantReport plant_feet(Motion& m, const DancerFootplan& plan, const PlantOptions
             const glm::dvec3 pole = knee + (knee - 0.5 * (hip + goal)) + 10.0 * front;
             const TwoBoneResult ik = solve_two_bone(hip, l1[s], l2[s], goal, pole);
             report.max_miss = std::max(report.max_miss, glm::length(ik.end - goal));
-            const glm::dquat aim_thigh = aim_rotation(l.knee - l.hip, ik.middle - hip);
-            const glm::dquat thigh = glm::normalize(aim_thigh * l.thigh);
-            const glm::dquat shin0 = aim_thigh * l.shin;
-            const glm::dquat shin = glm::normalize(aim_rotation(aim_thigh * (l.ankle - l.knee), ik.end - ik.middle) * shin0);
+            const TwoBoneAim aim = aim_two_bone(l.knee - l.hip, l.ankle - l.knee, l.thigh, l.shin, hip, ik);
+            const glm::dquat& thigh = aim.upper;
+            const glm::dquat& shin = aim.lower;
             const FootJoints& j = legs[s];
             m.rotations[size_t(f) * nj + size_t(j.hip)] = glm::normalize(glm::inverse(l.parent) * thigh);
             m.rotations[size_t(f) * nj + size_t(j.knee)] = glm::normalize(glm::inverse(thigh) * shin);

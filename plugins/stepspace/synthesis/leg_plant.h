@@ -16,9 +16,9 @@
 // The root is shifted by the mean of the two feet's horizontal corrections (half a swing
 // correction while the support foot needs none), and lowered where a leg would otherwise not
 // reach (a running maximum of the needed drop, then smoothed, so it never pops). Then each leg
-// is solved with the libduet analytic two-bone solver (duet/two_bone.h) — thigh and shin aimed
-// at the solved knee and ankle, the knee bending in its original plane, the foot given its
-// target orientation. No cross-plug-in dependency: the ik plug-in's leg service is not used.
+// is solved with the model's two-bone solve and aim (duet/two_bone.h, which ik.solve_leg uses
+// too) — thigh and shin aimed at the solved knee and ankle, the knee bending in its original
+// plane, the foot given its target orientation.
 #pragma once
 
 #include "duet/footplan.h"

@@ -1,15 +1,24 @@
-// The leg solver (plugins/ik/leg.h) and its C service "duet.ik.leg/1".
+// The leg solve of the model (duet/two_bone.h), behind ik.solve_leg and stepspace's leg planting.
 #include <doctest/doctest.h>
 
-#include "ik_test_util.h"
-#include "leg.h"
-#include "service.h"
+#include "duet/error.h"
+#include "duet/random.h"
+#include "duet/two_bone.h"
 
 #include <cmath>
 #include <string>
 
-using namespace duet::ik;
-using namespace duet::ik::test;
+using namespace duet;
+
+namespace {
+double uniform(Random& r, double lo, double hi) { return lo + (hi - lo) * r.uniform(); }
+// A uniformly distributed unit vector.
+glm::dvec3 unit(Random& r) {
+    double z = uniform(r, -1, 1), a = uniform(r, -M_PI, M_PI);
+    double s = std::sqrt(1 - z * z);
+    return {s * std::cos(a), s * std::sin(a), z};
+}
+} // namespace
 
 namespace {
 
@@ -88,40 +97,12 @@ TEST_CASE("leg: an unreachable target ends on the ray, at the leg's reach") {
     CHECK(glm::length(r.ankle - in.hip) == doctest::Approx(reach).epsilon(1e-4));
 }
 
-TEST_CASE("leg service: arrays in and out; bad input is refused with a reason") {
-    const duet_ik_leg_v1* svc = leg_service();
-    REQUIRE(svc->struct_size == sizeof(duet_ik_leg_v1));
+TEST_CASE("leg: bad input is refused with a reason") {
     duet::Random rng(24);
-    LegInput li = random_leg(rng);
-    duet_ik_leg_in in{};
-    auto put3 = [](double* o, glm::dvec3 v) { o[0] = v.x, o[1] = v.y, o[2] = v.z; };
-    auto put4 = [](double* o, glm::dquat q) { o[0] = q.w, o[1] = q.x, o[2] = q.y, o[3] = q.z; };
-    put3(in.hip, li.hip);
-    put3(in.knee, li.knee);
-    put3(in.ankle, li.ankle);
-    put3(in.target, li.target);
-    put4(in.parent_rotation, li.parent);
-    put4(in.hip_rotation, li.hip_rot);
-    put4(in.knee_rotation, li.knee_rot);
-    put4(in.ankle_rotation, li.ankle_rot);
-    in.has_toe = 1;
-    put3(in.toe, *li.toe);
-    in.align_foot = 1;
-    put3(in.floor_normal, {0, 1, 0});
-    put3(in.foot_up_local, {0, 1, 0});
-    duet_ik_leg_out out{};
-    REQUIRE(svc->solve(&in, &out) == DUET_IK_LEG_REACHED);
-    li.align_foot = true;
-    LegResult r = solve_leg(li);
-    CHECK(glm::length(glm::dvec3(out.ankle[0], out.ankle[1], out.ankle[2]) - li.target) < 1e-9);
-    CHECK(qdist(glm::dquat(out.knee_local[0], out.knee_local[1], out.knee_local[2], out.knee_local[3]), r.knee_local) < 1e-15);
-
-    duet_ik_leg_out untouched{};
-    in.knee[0] = in.hip[0], in.knee[1] = in.hip[1], in.knee[2] = in.hip[2];  // a zero-length thigh
-    CHECK(svc->solve(&in, &untouched) == DUET_IK_LEG_BAD_INPUT);
-    CHECK(std::string(svc->last_error()).find("zero-length") != std::string::npos);
-    CHECK(untouched.ankle[0] == 0);
-    in.target[1] = NAN;
-    CHECK(svc->solve(&in, &untouched) == DUET_IK_LEG_BAD_INPUT);
-    CHECK(svc->solve(nullptr, &untouched) == DUET_IK_LEG_BAD_INPUT);
+    LegInput in = random_leg(rng);
+    in.knee = in.hip;  // a zero-length thigh
+    CHECK_THROWS_WITH_AS(solve_leg(in), doctest::Contains("zero-length"), duet::Error);
+    in = random_leg(rng);
+    in.target.y = NAN;
+    CHECK_THROWS_WITH_AS(solve_leg(in), doctest::Contains("non-finite"), duet::Error);
 }
