@@ -156,6 +156,10 @@ void Options::fail(const char* key, std::string_view expected) const {
     push(key);
     std::string got = luaL_typename(L_, -1);
     if (lua_type(L_, -1) == LUA_TNUMBER || lua_type(L_, -1) == LUA_TSTRING) got += " " + std::string(lua_tostring(L_, -1));
+    if (luaL_getmetafield(L_, -1, "__name") != LUA_TNIL) {  // an object: name its class ("got duet.Moves")
+        if (lua_type(L_, -1) == LUA_TSTRING) got = lua_tostring(L_, -1);
+        lua_pop(L_, 1);
+    }
     lua_pop(L_, 1);
     throw ArgError(fname_ + ": option '" + key + "': " + std::string(expected) + " expected, got " + got);
 }

@@ -12,7 +12,7 @@ namespace duet::danceplan {
 
 namespace {
 
-const std::shared_ptr<DancePlan>& self(lua_State* L) { return lua::check_object<DancePlan>(L, 1, kPlanClass); }
+const std::shared_ptr<DancePlan>& self(lua_State* L) { return lua::check_object<DancePlan>(L, 1); }
 
 void push_step(lua_State* L, const PlanStep& s) {
     lua_createtable(L, 0, 8);
@@ -42,7 +42,7 @@ void push_beat(lua_State* L, const DancePlan& plan, const PlanBeat& b) {
 }
 
 // plan:save(path): writes the plan file atomically.
-int plan_save(lua_State* L) {
+int w_DancePlan_save(lua_State* L) {
     return lua::guard(L, [&] {
         const DancePlan& p = *self(L);
         write_file_atomic(lua::check_string(L, 2), save_plan(p));
@@ -51,7 +51,7 @@ int plan_save(lua_State* L) {
 }
 
 // plan:xml(): the plan file's bytes, as plan:save would write them.
-int plan_xml(lua_State* L) {
+int w_DancePlan_xml(lua_State* L) {
     return lua::guard(L, [&] {
         std::string s = save_plan(*self(L));
         lua_pushlstring(L, s.data(), s.size());
@@ -61,7 +61,7 @@ int plan_xml(lua_State* L) {
 
 int beats_next(lua_State* L) {
     return lua::guard(L, [&] {
-        const auto& plan = lua::check_object<DancePlan>(L, lua_upvalueindex(1), kPlanClass);
+        const auto& plan = lua::check_object<DancePlan>(L, lua_upvalueindex(1));
         lua_Integer i = lua_tointeger(L, lua_upvalueindex(2));
         if (i < 0 || size_t(i) >= plan->beats.size()) return 0;
         lua_pushinteger(L, i + 1);
@@ -72,7 +72,7 @@ int beats_next(lua_State* L) {
 }
 
 // for beat in plan:beats() do ... end
-int plan_beats(lua_State* L) {
+int w_DancePlan_beats(lua_State* L) {
     return lua::guard(L, [&] {
         self(L);
         lua_pushvalue(L, 1);
@@ -83,7 +83,7 @@ int plan_beats(lua_State* L) {
 }
 
 // plan:beat(i): the i-th entry (1-based), or nil.
-int plan_beat(lua_State* L) {
+int w_DancePlan_beat(lua_State* L) {
     return lua::guard(L, [&] {
         const DancePlan& p = *self(L);
         long long i = lua::check_integer(L, 2);
@@ -93,7 +93,7 @@ int plan_beat(lua_State* L) {
     });
 }
 
-int plan_len(lua_State* L) {
+int w_DancePlan_len(lua_State* L) {
     return lua::guard(L, [&] {
         lua_pushinteger(L, lua_Integer(self(L)->beats.size()));
         return 1;
@@ -101,11 +101,11 @@ int plan_len(lua_State* L) {
 }
 
 // plan:check(rules, moves): every place the plan leaves them, as {severity, message} tables.
-int plan_check(lua_State* L) {
+int w_DancePlan_check(lua_State* L) {
     return lua::guard(L, [&] {
         const DancePlan& p = *self(L);
-        const auto& rules = lua::check_object<Rules>(L, 2, kRulesClass);
-        const auto& moves = lua::check_object<MoveSet>(L, 3, kMovesClass);
+        const auto& rules = lua::check_object<Rules>(L, 2);
+        const auto& moves = lua::check_object<MoveSet>(L, 3);
         push_problems(L, check_plan(p, *rules, *moves));
         return 1;
     });
@@ -118,7 +118,7 @@ void push_uses(lua_State* L, const std::vector<MoveUse>& uses) {
 
 // plan:summary(): {moves, beats, still_beats, song_beats, duration, seed, song,
 // leader_moves = {Mambo = 3, ...}, partner_moves = {...}, warnings = {...}}
-int plan_summary(lua_State* L) {
+int w_DancePlan_summary(lua_State* L) {
     return lua::guard(L, [&] {
         PlanSummary s = summarize(*self(L));
         lua_createtable(L, 0, 10);
@@ -145,7 +145,7 @@ int plan_summary(lua_State* L) {
 
 // plan:regenerate_from(beat, {song, rules, moves, seed, ...}): a new plan keeping the moves
 // before `beat` (1-based song beat; moved back to the start of the move holding it).
-int plan_regenerate_from(lua_State* L) {
+int w_DancePlan_regenerate_from(lua_State* L) {
     return lua::guard(L, [&] {
         std::shared_ptr<DancePlan> old = self(L);
         long long beat = lua::check_integer(L, 2);
@@ -158,7 +158,7 @@ int plan_regenerate_from(lua_State* L) {
     });
 }
 
-int plan_tostring(lua_State* L) {
+int w_DancePlan_tostring(lua_State* L) {
     return lua::guard(L, [&] {
         const DancePlan& p = *self(L);
         std::string s = "duet.DancePlan: " + std::to_string(p.beats.size()) + " beats, " + std::to_string(p.moves) + " moves";
@@ -170,19 +170,19 @@ int plan_tostring(lua_State* L) {
 }
 
 const luaL_Reg kMethods[] = {
-    {"save", plan_save},       {"xml", plan_xml},         {"beats", plan_beats},
-    {"beat", plan_beat},       {"check", plan_check},     {"summary", plan_summary},
-    {"regenerate_from", plan_regenerate_from},           {nullptr, nullptr},
+    {"save", w_DancePlan_save},       {"xml", w_DancePlan_xml},         {"beats", w_DancePlan_beats},
+    {"beat", w_DancePlan_beat},       {"check", w_DancePlan_check},     {"summary", w_DancePlan_summary},
+    {"regenerate_from", w_DancePlan_regenerate_from},           {nullptr, nullptr},
 };
 
 } // namespace
 
 void define_plan_class(lua_State* L) {
-    lua::define_class<DancePlan>(L, kPlanClass, kMethods);
-    luaL_getmetatable(L, kPlanClass);
-    lua_pushcfunction(L, plan_tostring);
+    lua::define_class<DancePlan>(L, kMethods);
+    luaL_getmetatable(L, lua::class_name<DancePlan>);
+    lua_pushcfunction(L, w_DancePlan_tostring);
     lua_setfield(L, -2, "__tostring");
-    lua_pushcfunction(L, plan_len);
+    lua_pushcfunction(L, w_DancePlan_len);
     lua_setfield(L, -2, "__len");
     lua_pop(L, 1);
 }

@@ -6,7 +6,7 @@ namespace duet::danceplan {
 
 namespace {
 
-const MoveSet& self(lua_State* L) { return *lua::check_object<MoveSet>(L, 1, kMovesClass); }
+const MoveSet& self(lua_State* L) { return *lua::check_object<MoveSet>(L, 1); }
 
 void push_names(lua_State* L, const std::vector<std::string>& names) {
     lua_createtable(L, int(names.size()), 0);
@@ -16,14 +16,14 @@ void push_names(lua_State* L, const std::vector<std::string>& names) {
     }
 }
 
-int moves_leader(lua_State* L) {
+int w_Moves_leader(lua_State* L) {
     return lua::guard(L, [&] {
         push_names(L, self(L).leader_names());
         return 1;
     });
 }
 
-int moves_partner(lua_State* L) {
+int w_Moves_partner(lua_State* L) {
     return lua::guard(L, [&] {
         push_names(L, self(L).partner_names());
         return 1;
@@ -32,7 +32,7 @@ int moves_partner(lua_State* L) {
 
 // moves:move(type): {type, group, size_x, size_z, beats, steps = {{beat, foot, x, z, rot, ik}...}}
 // with the step coordinates resolved (direction x size).
-int moves_move(lua_State* L) {
+int w_Moves_move(lua_State* L) {
     return lua::guard(L, [&] {
         const MoveSet& set = self(L);
         std::string type = lua::check_string(L, 2);
@@ -66,7 +66,7 @@ int moves_move(lua_State* L) {
     });
 }
 
-int moves_tostring(lua_State* L) {
+int w_Moves_tostring(lua_State* L) {
     return lua::guard(L, [&] {
         const MoveSet& m = self(L);
         lua_pushfstring(L, "duet.Moves: %s (%d leader, %d partner moves)", m.path.c_str(), int(m.leader_names().size()),
@@ -76,15 +76,15 @@ int moves_tostring(lua_State* L) {
 }
 
 const luaL_Reg kMethods[] = {
-    {"leader", moves_leader}, {"partner", moves_partner}, {"move", moves_move}, {nullptr, nullptr},
+    {"leader", w_Moves_leader}, {"partner", w_Moves_partner}, {"move", w_Moves_move}, {nullptr, nullptr},
 };
 
 } // namespace
 
 void define_moves_class(lua_State* L) {
-    lua::define_class<MoveSet>(L, kMovesClass, kMethods);
-    luaL_getmetatable(L, kMovesClass);
-    lua_pushcfunction(L, moves_tostring);
+    lua::define_class<MoveSet>(L, kMethods);
+    luaL_getmetatable(L, lua::class_name<MoveSet>);
+    lua_pushcfunction(L, w_Moves_tostring);
     lua_setfield(L, -2, "__tostring");
     lua_pop(L, 1);
 }

@@ -6,7 +6,7 @@ namespace duet::danceplan {
 
 namespace {
 
-const Rules& self(lua_State* L) { return *lua::check_object<Rules>(L, 1, kRulesClass); }
+const Rules& self(lua_State* L) { return *lua::check_object<Rules>(L, 1); }
 
 void push_names(lua_State* L, const std::vector<std::string>& names) {
     lua_createtable(L, int(names.size()), 0);
@@ -17,7 +17,7 @@ void push_names(lua_State* L, const std::vector<std::string>& names) {
 }
 
 // rules:moves(): the move graph's move names, in file order.
-int rules_moves(lua_State* L) {
+int w_Rules_moves(lua_State* L) {
     return lua::guard(L, [&] {
         push_names(L, self(L).names());
         return 1;
@@ -25,7 +25,7 @@ int rules_moves(lua_State* L) {
 }
 
 // rules:categories(): the category (time group) names, in file order.
-int rules_categories(lua_State* L) {
+int w_Rules_categories(lua_State* L) {
     return lua::guard(L, [&] {
         push_names(L, self(L).category_names());
         return 1;
@@ -45,17 +45,17 @@ int names_of(lua_State* L, bool edges) {
         return 1;
     });
 }
-int rules_edges(lua_State* L) { return names_of(L, true); }
-int rules_matches(lua_State* L) { return names_of(L, false); }
+int w_Rules_edges(lua_State* L) { return names_of(L, true); }
+int w_Rules_matches(lua_State* L) { return names_of(L, false); }
 
-int rules_path(lua_State* L) {
+int w_Rules_path(lua_State* L) {
     return lua::guard(L, [&] {
         lua_pushstring(L, self(L).path.c_str());
         return 1;
     });
 }
 
-int rules_tostring(lua_State* L) {
+int w_Rules_tostring(lua_State* L) {
     return lua::guard(L, [&] {
         const Rules& r = self(L);
         lua_pushfstring(L, "duet.Rules: %s (%d moves, %d categories)", r.path.c_str(), int(r.graph.size()),
@@ -65,16 +65,16 @@ int rules_tostring(lua_State* L) {
 }
 
 const luaL_Reg kMethods[] = {
-    {"moves", rules_moves}, {"categories", rules_categories}, {"edges", rules_edges},
-    {"matches", rules_matches}, {"path", rules_path}, {nullptr, nullptr},
+    {"moves", w_Rules_moves}, {"categories", w_Rules_categories}, {"edges", w_Rules_edges},
+    {"matches", w_Rules_matches}, {"path", w_Rules_path}, {nullptr, nullptr},
 };
 
 } // namespace
 
 void define_rules_class(lua_State* L) {
-    lua::define_class<Rules>(L, kRulesClass, kMethods);
-    luaL_getmetatable(L, kRulesClass);
-    lua_pushcfunction(L, rules_tostring);
+    lua::define_class<Rules>(L, kMethods);
+    luaL_getmetatable(L, lua::class_name<Rules>);
+    lua_pushcfunction(L, w_Rules_tostring);
     lua_setfield(L, -2, "__tostring");
     lua_pop(L, 1);
 }

@@ -1,4 +1,5 @@
-// wrap_danceplan.cpp: the module functions of require "danceplan".
+// wrap_danceplan.cpp: the module table and functions of require "danceplan"; the classes' methods
+// are in their wrap_<Class>.cpp files.
 #include "wrap_danceplan.h"
 
 #include <algorithm>
@@ -17,21 +18,21 @@ namespace duet::danceplan {
 namespace {
 
 template <class T, class Loader>
-int load_from_file(lua_State* L, const char* cls, Loader&& loader) {
+int load_from_file(lua_State* L, Loader&& loader) {
     return lua::guard(L, [&] {
         std::string path = lua::check_string(L, 1);
         std::string bytes = read_file(path, kMaxXmlBytes);
-        lua::push_object(L, cls, std::make_shared<T>(loader(bytes, path)));
+        lua::push_object(L, std::make_shared<T>(loader(bytes, path)));
         return 1;
     });
 }
 
 template <class T, class Loader>
-int load_from_string(lua_State* L, const char* cls, const char* default_name, Loader&& loader) {
+int load_from_string(lua_State* L, const char* default_name, Loader&& loader) {
     return lua::guard(L, [&] {
         std::string bytes = lua::check_string(L, 1);
         std::string name = lua::opt_string(L, 2, default_name);
-        lua::push_object(L, cls, std::make_shared<T>(loader(bytes, name)));
+        lua::push_object(L, std::make_shared<T>(loader(bytes, name)));
         return 1;
     });
 }
@@ -41,7 +42,7 @@ std::shared_ptr<const Song> read_song(lua_State* L, const lua::Options& o) {
     o.require("song");
     int t = o.push("song");
     int idx = lua_absindex(L, -1);
-    if (auto s = lua::test_object<Song>(L, idx, "duet.Song")) {
+    if (auto s = lua::test_object<Song>(L, idx)) {
         lua_pop(L, 1);
         return s;
     }
@@ -57,21 +58,6 @@ std::shared_ptr<const Song> read_song(lua_State* L, const lua::Options& o) {
     if (per_bar < 1 || per_bar > 64) so.fail("beats_per_bar", "beats per bar in 1..64");
     lua_pop(L, 1);
     return std::make_shared<Song>(steady_song(bpm, int(beats), int(per_bar)));
-}
-
-template <class T>
-std::shared_ptr<const T> read_object(lua_State* L, const lua::Options& o, const char* key, const char* cls) {
-    o.require(key);
-    o.push(key);
-    auto obj = lua::test_object<T>(L, lua_absindex(L, -1), cls);
-    if (!obj) {
-        // Name the class of a wrong object ("got duet.Moves"), not just "userdata".
-        if (luaL_getmetafield(L, -1, "__name") == LUA_TSTRING)
-            throw lua::ArgError(o.function_name() + ": option '" + key + "': " + cls + " expected, got " + lua_tostring(L, -1));
-        o.fail(key, cls);
-    }
-    lua_pop(L, 1);
-    return obj;
 }
 
 PartFractions read_parts(lua_State* L, const lua::Options& o) {
@@ -101,8 +87,8 @@ PartFractions read_parts(lua_State* L, const lua::Options& o) {
 GenerateInput read_generate_input(lua_State* L, const lua::Options& o) {
     GenerateInput in;
     in.song = read_song(L, o);
-    in.rules = read_object<Rules>(L, o, "rules", kRulesClass);
-    in.moves = read_object<MoveSet>(L, o, "moves", kMovesClass);
+    in.rules = o.object<Rules>("rules", true);
+    in.moves = o.object<MoveSet>("moves", true);
     in.options.seed = uint64_t(o.integer("seed", 0));
     in.options.first = o.string("first", "");
     in.options.combination_chance = o.number("combination_chance", in.options.combination_chance);
@@ -122,17 +108,17 @@ void push_problems(lua_State* L, const std::vector<Problem>& problems) {
 
 void push_plan(lua_State* L, std::shared_ptr<DancePlan> plan) {
     for (const std::string& w : plan->warnings) log_warning(w);
-    lua::push_object(L, kPlanClass, std::move(plan));
+    lua::push_object(L, std::move(plan));
 }
 
-int wrap_load_rules(lua_State* L) { return load_from_file<Rules>(L, kRulesClass, load_rules); }
-int wrap_load_moves(lua_State* L) { return load_from_file<MoveSet>(L, kMovesClass, load_moves); }
-int wrap_load(lua_State* L) { return load_from_file<DancePlan>(L, kPlanClass, load_plan); }
-int wrap_parse_rules(lua_State* L) { return load_from_string<Rules>(L, kRulesClass, "(rules string)", load_rules); }
-int wrap_parse_moves(lua_State* L) { return load_from_string<MoveSet>(L, kMovesClass, "(moves string)", load_moves); }
-int wrap_parse(lua_State* L) { return load_from_string<DancePlan>(L, kPlanClass, "(danceplan string)", load_plan); }
+int w_load_rules(lua_State* L) { return load_from_file<Rules>(L, load_rules); }
+int w_load_moves(lua_State* L) { return load_from_file<MoveSet>(L, load_moves); }
+int w_load(lua_State* L) { return load_from_file<DancePlan>(L, load_plan); }
+int w_parse_rules(lua_State* L) { return load_from_string<Rules>(L, "(rules string)", load_rules); }
+int w_parse_moves(lua_State* L) { return load_from_string<MoveSet>(L, "(moves string)", load_moves); }
+int w_parse(lua_State* L) { return load_from_string<DancePlan>(L, "(danceplan string)", load_plan); }
 
-int wrap_generate(lua_State* L) {
+int w_generate(lua_State* L) {
     return lua::guard(L, [&] {
         lua::Options o(L, 1, "danceplan.generate", {"song", "rules", "moves", "seed", "first", "combination_chance", "parts"});
         GenerateInput in = read_generate_input(L, o);
@@ -141,12 +127,33 @@ int wrap_generate(lua_State* L) {
     });
 }
 
-int wrap_lint(lua_State* L) {
+int w_lint(lua_State* L) {
     return lua::guard(L, [&] {
-        const auto& rules = lua::check_object<Rules>(L, 1, kRulesClass);
-        const auto& moves = lua::check_object<MoveSet>(L, 2, kMovesClass);
+        const auto& rules = lua::check_object<Rules>(L, 1);
+        const auto& moves = lua::check_object<MoveSet>(L, 2);
         std::string first = lua::opt_string(L, 3, "");
         push_problems(L, lint(*rules, *moves, first));
+        return 1;
+    });
+}
+
+int open_module(lua_State* L) {
+    return lua::guard(L, [&] {
+        define_rules_class(L);
+        define_moves_class(L);
+        define_plan_class(L);
+    static const luaL_Reg functions[] = {
+        {"load_rules", w_load_rules},
+        {"load_moves", w_load_moves},
+        {"load", w_load},
+        {"parse_rules", w_parse_rules},
+        {"parse_moves", w_parse_moves},
+        {"parse", w_parse},
+        {"generate", w_generate},
+        {"lint", w_lint},
+        {nullptr, nullptr},
+    };
+        lua::new_module(L, functions);
         return 1;
     });
 }

@@ -4,6 +4,7 @@
 #include "hands.h"
 
 #include "duet/danceplan.h"
+#include "duet/lua_classes.h"
 #include "duet/luax.h"
 #include "duet/motion.h"
 #include "duet/two_bone.h"
@@ -16,8 +17,6 @@ namespace duet::ik {
 
 namespace {
 
-constexpr const char* kMotion = "duet.Motion";
-constexpr const char* kPlan = "duet.DancePlan";
 
 // n numbers from the array at the top of the stack (popped); false if it is not one.
 bool read_numbers(lua_State* L, double* out, int n) {
@@ -115,7 +114,7 @@ EulerLimits read_euler(lua_State* L, const lua::Options& o, const char* key) {
     return e;
 }
 
-int solve_arm_lua(lua_State* L) {
+int w_solve_arm(lua_State* L) {
     return lua::guard(L, [&] {
         lua::Options o(L, 1, "ik.solve_arm",
                        {"shoulder", "target", "upper", "lower", "swivel", "elbow", "pole", "ref_axis", "stretch",
@@ -167,7 +166,7 @@ int solve_arm_lua(lua_State* L) {
     });
 }
 
-int solve_leg_lua(lua_State* L) {
+int w_solve_leg(lua_State* L) {
     return lua::guard(L, [&] {
         lua::Options o(L, 1, "ik.solve_leg",
                        {"hip", "knee", "ankle", "target", "pole", "toe", "align_foot", "floor_normal", "foot_up",
@@ -205,32 +204,14 @@ int solve_leg_lua(lua_State* L) {
 PlanKeys read_keys(lua_State* L, const lua::Options& o, const Motion& leader, const Motion& partner) {
     std::string setup = o.choice("setup", "hands", {"hands", "closed"});
     if (setup == "closed") return closed_keys(std::max(leader.duration(), partner.duration()));
-    o.require("plan");
-    o.push("plan");
-    auto plan = lua::check_object<DancePlan>(L, -1, kPlan);
-    lua_pop(L, 1);
-    std::shared_ptr<Song> song;
-    if (o.push("song") != LUA_TNIL) {
-        song = lua::test_object<Song>(L, -1, "duet.Song");
-        if (!song) o.fail("song", "duet.Song");
-    }
-    lua_pop(L, 1);
-    return keys_from_plan(*plan, song.get());
+    auto plan = o.object<DancePlan>("plan", true);
+    return keys_from_plan(*plan, o.object<Song>("song").get());
 }
 
-std::shared_ptr<Motion> motion_option(lua_State* L, const lua::Options& o, const char* key) {
-    o.require(key);
-    o.push(key);
-    auto m = lua::test_object<Motion>(L, -1, kMotion);
-    lua_pop(L, 1);
-    if (!m) o.fail(key, kMotion);
-    return m;
-}
-
-int hands_lua(lua_State* L) {
+int w_hands(lua_State* L) {
     return lua::guard(L, [&] {
         lua::Options o(L, 1, "ik.hands", {"leader", "partner", "plan", "song", "blend", "setup", "swivel"});
-        auto leader = motion_option(L, o, "leader"), partner = motion_option(L, o, "partner");
+        auto leader = o.object<Motion>("leader", true), partner = o.object<Motion>("partner", true);
         if (leader == partner) throw lua::ArgError("ik.hands: leader and partner must be two different motions");
         HandsOptions opt;
         opt.blend = o.number("blend", opt.blend);
@@ -257,11 +238,11 @@ int hands_lua(lua_State* L) {
 
 // ik.popping{motion = m, leader = m1, partner = m2, plan = plan, setup = ..., blend = ...}: the
 // popping measure of `motion` at the switches of the plan's keys (all four hands).
-int popping_lua(lua_State* L) {
+int w_popping(lua_State* L) {
     return lua::guard(L, [&] {
         lua::Options o(L, 1, "ik.popping", {"motion", "leader", "partner", "plan", "song", "blend", "setup"});
-        auto m = motion_option(L, o, "motion");
-        auto leader = motion_option(L, o, "leader"), partner = motion_option(L, o, "partner");
+        auto m = o.object<Motion>("motion", true);
+        auto leader = o.object<Motion>("leader", true), partner = o.object<Motion>("partner", true);
         double blend = o.number("blend", 0.2);
         PlanKeys keys = read_keys(L, o, *leader, *partner);
         std::vector<double> switches;
@@ -277,10 +258,10 @@ int popping_lua(lua_State* L) {
     });
 }
 
-const luaL_Reg kFunctions[] = {{"solve_arm", solve_arm_lua},
-                               {"solve_leg", solve_leg_lua},
-                               {"hands", hands_lua},
-                               {"popping", popping_lua},
+const luaL_Reg kFunctions[] = {{"solve_arm", w_solve_arm},
+                               {"solve_leg", w_solve_leg},
+                               {"hands", w_hands},
+                               {"popping", w_popping},
                                {nullptr, nullptr}};
 
 } // namespace

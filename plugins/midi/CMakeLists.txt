@@ -11,4 +11,4 @@ target_include_directories(duet_midi_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/mid
 
 add_subdirectory(audio)
 
-duet_add_plugin(midi SOURCES plugin.cpp wrap_Song.cpp wrap_MidiWriter.cpp LIBS duet_midi_core duet_audio_core)
+duet_add_plugin(midi SOURCES plugin.cpp wrap_midi.cpp wrap_Song.cpp wrap_MidiWriter.cpp LIBS duet_midi_core duet_audio_core)

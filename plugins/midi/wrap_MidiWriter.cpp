@@ -15,9 +15,8 @@ namespace duet::midi {
 namespace {
 
 using lua::guard;
-constexpr const char* kWriter = "duet.MidiWriter";
 
-MidiWriter& self(lua_State* L) { return *lua::check_object<MidiWriter>(L, 1, kWriter); }
+MidiWriter& self(lua_State* L) { return *lua::check_object<MidiWriter>(L, 1); }
 
 int check_int(lua_State* L, int arg) {
     long long v = lua::check_integer(L, arg);
@@ -38,35 +37,35 @@ int channel_arg(lua_State* L, int arg) {
 }
 int opt_track(lua_State* L, int arg) { return lua_isnoneornil(L, arg) ? 0 : track_arg(L, arg); }
 
-int writer_tempo(lua_State* L) {
+int w_MidiWriter_tempo(lua_State* L) {
     return guard(L, [&] {
         self(L).tempo(lua::check_integer(L, 2), lua::check_number(L, 3), opt_track(L, 4));
         return 0;
     });
 }
 
-int writer_meter(lua_State* L) {
+int w_MidiWriter_meter(lua_State* L) {
     return guard(L, [&] {
         self(L).meter(lua::check_integer(L, 2), check_int(L, 3), check_int(L, 4), opt_track(L, 5));
         return 0;
     });
 }
 
-int writer_marker(lua_State* L) {
+int w_MidiWriter_marker(lua_State* L) {
     return guard(L, [&] {
         self(L).marker(lua::check_integer(L, 2), lua::check_string(L, 3), opt_track(L, 4));
         return 0;
     });
 }
 
-int writer_cue(lua_State* L) {
+int w_MidiWriter_cue(lua_State* L) {
     return guard(L, [&] {
         self(L).cue_point(lua::check_integer(L, 2), lua::check_string(L, 3), opt_track(L, 4));
         return 0;
     });
 }
 
-int writer_track_name(lua_State* L) {
+int w_MidiWriter_track_name(lua_State* L) {
     return guard(L, [&] {
         self(L).track_name(track_arg(L, 2), lua::check_string(L, 3));
         return 0;
@@ -74,7 +73,7 @@ int writer_track_name(lua_State* L) {
 }
 
 // s:note(track, channel, tick, duration_ticks, key, velocity)
-int writer_note(lua_State* L) {
+int w_MidiWriter_note(lua_State* L) {
     return guard(L, [&] {
         self(L).note(track_arg(L, 2), channel_arg(L, 3), lua::check_integer(L, 4), lua::check_integer(L, 5),
                      check_int(L, 6), check_int(L, 7));
@@ -83,7 +82,7 @@ int writer_note(lua_State* L) {
 }
 
 // s:program(track, channel, tick, program 0-127)
-int writer_program(lua_State* L) {
+int w_MidiWriter_program(lua_State* L) {
     return guard(L, [&] {
         self(L).program(track_arg(L, 2), channel_arg(L, 3), lua::check_integer(L, 4), check_int(L, 5));
         return 0;
@@ -91,7 +90,7 @@ int writer_program(lua_State* L) {
 }
 
 // s:control(track, channel, tick, controller, value)
-int writer_control(lua_State* L) {
+int w_MidiWriter_control(lua_State* L) {
     return guard(L, [&] {
         self(L).control(track_arg(L, 2), channel_arg(L, 3), lua::check_integer(L, 4), check_int(L, 5), check_int(L, 6));
         return 0;
@@ -99,21 +98,21 @@ int writer_control(lua_State* L) {
 }
 
 // s:finish(track, tick): the track lasts at least to `tick`.
-int writer_finish(lua_State* L) {
+int w_MidiWriter_finish(lua_State* L) {
     return guard(L, [&] {
         self(L).end_at(track_arg(L, 2), lua::check_integer(L, 3));
         return 0;
     });
 }
 
-int writer_save(lua_State* L) {
+int w_MidiWriter_save(lua_State* L) {
     return guard(L, [&] {
         self(L).save(lua::check_string(L, 2));
         return 0;
     });
 }
 
-int writer_bytes(lua_State* L) {
+int w_MidiWriter_bytes(lua_State* L) {
     return guard(L, [&] {
         std::string b = self(L).bytes();
         lua_pushlstring(L, b.data(), b.size());
@@ -122,7 +121,7 @@ int writer_bytes(lua_State* L) {
 }
 
 // s:song([{beat = ...}]): what midi.load would give for the saved file, without a file.
-int writer_song(lua_State* L) {
+int w_MidiWriter_song(lua_State* L) {
     return guard(L, [&] {
         MidiWriter& w = self(L);
         SongOptions options;
@@ -136,18 +135,18 @@ int writer_song(lua_State* L) {
 }
 
 const luaL_Reg kMethods[] = {
-    {"tempo", writer_tempo},     {"meter", writer_meter},     {"marker", writer_marker},
-    {"cue", writer_cue},         {"track_name", writer_track_name}, {"note", writer_note},
-    {"program", writer_program}, {"control", writer_control}, {"finish", writer_finish},
-    {"save", writer_save},       {"bytes", writer_bytes},     {"song", writer_song},
+    {"tempo", w_MidiWriter_tempo},     {"meter", w_MidiWriter_meter},     {"marker", w_MidiWriter_marker},
+    {"cue", w_MidiWriter_cue},         {"track_name", w_MidiWriter_track_name}, {"note", w_MidiWriter_note},
+    {"program", w_MidiWriter_program}, {"control", w_MidiWriter_control}, {"finish", w_MidiWriter_finish},
+    {"save", w_MidiWriter_save},       {"bytes", w_MidiWriter_bytes},     {"song", w_MidiWriter_song},
     {nullptr, nullptr},
 };
 
 } // namespace
 
-void define_writer_class(lua_State* L) { lua::define_class<MidiWriter>(L, kWriter, kMethods); }
+void define_writer_class(lua_State* L) { lua::define_class<MidiWriter>(L, kMethods); }
 
-int midi_new(lua_State* L) {
+int w_new(lua_State* L) {
     return guard(L, [&] {
         int ppq = 480, format = 1, fps = 0, ticks_per_frame = 0;
         if (!lua_isnoneornil(L, 1)) {
@@ -160,7 +159,7 @@ int midi_new(lua_State* L) {
         }
         auto writer = fps ? std::make_shared<MidiWriter>(MidiWriter::smpte(fps, ticks_per_frame ? ticks_per_frame : 40, format))
                           : std::make_shared<MidiWriter>(ppq, format);
-        lua::push_object(L, kWriter, std::move(writer));
+        lua::push_object(L, std::move(writer));
         return 1;
     });
 }

@@ -7,6 +7,7 @@
 
 #include "song_builder.h"
 
+#include "duet/lua_classes.h"
 #include "duet/luax.h"
 
 #include <algorithm>
@@ -20,11 +21,10 @@ namespace duet::midi {
 namespace {
 
 using lua::guard;
-constexpr const char* kSong = "duet.Song";
 
-const Song& self(lua_State* L) { return *lua::check_object<Song>(L, 1, kSong); }
+const Song& self(lua_State* L) { return *lua::check_object<Song>(L, 1); }
 
-int song_tempo_map(lua_State* L) {
+int w_Song_tempo_map(lua_State* L) {
     return guard(L, [&] {
         const Song& s = self(L);
         lua_createtable(L, int(s.tempo_map.size()), 0);
@@ -41,7 +41,7 @@ int song_tempo_map(lua_State* L) {
     });
 }
 
-int song_meters(lua_State* L) {
+int w_Song_meters(lua_State* L) {
     return guard(L, [&] {
         const Song& s = self(L);
         lua_createtable(L, int(s.meters.size()), 0);
@@ -58,7 +58,7 @@ int song_meters(lua_State* L) {
     });
 }
 
-int song_beats(lua_State* L) {
+int w_Song_beats(lua_State* L) {
     return guard(L, [&] {
         const Song& s = self(L);
         lua_createtable(L, int(s.beats.size()), 0);
@@ -75,7 +75,7 @@ int song_beats(lua_State* L) {
     });
 }
 
-int song_bars(lua_State* L) {
+int w_Song_bars(lua_State* L) {
     return guard(L, [&] {
         const Song& s = self(L);
         lua_createtable(L, int(s.bars.size()), 0);
@@ -91,7 +91,7 @@ int song_bars(lua_State* L) {
     });
 }
 
-int song_sections(lua_State* L) {
+int w_Song_sections(lua_State* L) {
     return guard(L, [&] {
         const Song& s = self(L);
         lua_createtable(L, int(s.sections.size()), 0);
@@ -107,7 +107,7 @@ int song_sections(lua_State* L) {
     });
 }
 
-int song_warnings(lua_State* L) {
+int w_Song_warnings(lua_State* L) {
     return guard(L, [&] {
         const Song& s = self(L);
         lua_createtable(L, int(s.warnings.size()), 0);
@@ -119,7 +119,7 @@ int song_warnings(lua_State* L) {
     });
 }
 
-int song_time_at_beat(lua_State* L) {
+int w_Song_time_at_beat(lua_State* L) {
     return guard(L, [&] {
         const Song& s = self(L);
         lua_pushnumber(L, s.time_at_beat(lua::check_number(L, 2) - 1));
@@ -127,7 +127,7 @@ int song_time_at_beat(lua_State* L) {
     });
 }
 
-int song_beat_at(lua_State* L) {
+int w_Song_beat_at(lua_State* L) {
     return guard(L, [&] {
         const Song& s = self(L);
         lua_pushnumber(L, s.beat_at(lua::check_number(L, 2)) + 1);
@@ -136,7 +136,7 @@ int song_beat_at(lua_State* L) {
 }
 
 // Fields first, then the methods table (upvalue 1).
-int song_index(lua_State* L) {
+int w_Song_index(lua_State* L) {
     return guard(L, [&] {
         const Song& s = self(L);
         const char* key = lua_tostring(L, 2);
@@ -158,7 +158,7 @@ int song_index(lua_State* L) {
     });
 }
 
-int song_tostring(lua_State* L) {
+int w_Song_tostring(lua_State* L) {
     return guard(L, [&] {
         const Song& s = self(L);
         const Meter m = s.meters.empty() ? Meter{} : s.meters.front();
@@ -169,9 +169,9 @@ int song_tostring(lua_State* L) {
 }
 
 const luaL_Reg kMethods[] = {
-    {"tempo_map", song_tempo_map}, {"meters", song_meters},         {"beats", song_beats},
-    {"bars", song_bars},           {"sections", song_sections},     {"warnings", song_warnings},
-    {"time_at_beat", song_time_at_beat}, {"beat_at", song_beat_at}, {nullptr, nullptr},
+    {"tempo_map", w_Song_tempo_map}, {"meters", w_Song_meters},         {"beats", w_Song_beats},
+    {"bars", w_Song_bars},           {"sections", w_Song_sections},     {"warnings", w_Song_warnings},
+    {"time_at_beat", w_Song_time_at_beat}, {"beat_at", w_Song_beat_at}, {nullptr, nullptr},
 };
 
 bool is_audio_path(const std::string& path) {
@@ -185,20 +185,20 @@ bool is_audio_path(const std::string& path) {
 } // namespace
 
 void define_song_class(lua_State* L) {
-    lua::define_class<Song>(L, kSong, kMethods);
-    luaL_getmetatable(L, kSong);
+    lua::define_class<Song>(L, kMethods);
+    luaL_getmetatable(L, lua::class_name<Song>);
     lua_getfield(L, -1, "__index");
-    lua_pushcclosure(L, song_index, 1);
+    lua_pushcclosure(L, w_Song_index, 1);
     lua_setfield(L, -2, "__index");
-    lua_pushcfunction(L, song_tostring);
+    lua_pushcfunction(L, w_Song_tostring);
     lua_setfield(L, -2, "__tostring");
     lua_pop(L, 1);
 }
 
-void push_song(lua_State* L, std::shared_ptr<Song> song) { lua::push_object(L, kSong, std::move(song)); }
+void push_song(lua_State* L, std::shared_ptr<Song> song) { lua::push_object(L, std::move(song)); }
 
 // midi.load(path [, {beat = "quarter"}]); audio files take the beat tracker's options instead.
-int midi_load(lua_State* L) {
+int w_load(lua_State* L) {
     return guard(L, [&] {
         std::string path = lua::check_string(L, 1);
         const bool has_options = !lua_isnoneornil(L, 2);

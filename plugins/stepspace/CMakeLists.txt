@@ -17,5 +17,5 @@ target_include_directories(duet_stepspace_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/motion ${CMAKE_CURRENT_SOURCE_DIR}/synthesis ${GLM_INCLUDE_DIR})
 
 duet_add_plugin(stepspace
-  SOURCES plugin.cpp wrap_Motion.cpp wrap_StepDatabase.cpp wrap_Footplan.cpp wrap_synthesis.cpp wrap_naturalness.cpp
+  SOURCES plugin.cpp wrap_stepspace.cpp wrap_Motion.cpp wrap_StepDatabase.cpp wrap_Footplan.cpp wrap_synthesis.cpp wrap_naturalness.cpp
   LIBS duet_stepspace_core)

@@ -15,6 +15,8 @@
 #include "footplan_csv.h"
 
 #include "duet/danceplan.h"
+#include "wrap_stepspace.h"
+
 #include "duet/luax.h"
 #include "duet/song.h"
 
@@ -22,9 +24,7 @@ namespace duet::stepspace {
 
 namespace {
 
-constexpr const char* kFootplan = "duet.Footplan";
-
-const std::shared_ptr<DancerFootplan>& self(lua_State* L) { return lua::check_object<DancerFootplan>(L, 1, kFootplan); }
+const std::shared_ptr<DancerFootplan>& self(lua_State* L) { return lua::check_object<DancerFootplan>(L, 1); }
 
 void push_placement(lua_State* L, const char* key, const FootPlacement& p) {
     lua_createtable(L, 0, 3);
@@ -32,59 +32,22 @@ void push_placement(lua_State* L, const char* key, const FootPlacement& p) {
     lua_setfield(L, -2, key);
 }
 
-int footplans(lua_State* L) {
-    return lua::guard(L, [&] {
-        const auto& plan = lua::check_object<DancePlan>(L, 1, "duet.DancePlan");
-        const auto& song = lua::check_object<Song>(L, 2, "duet.Song");
-        FootplanOptions o;
-        if (!lua_isnoneornil(L, 3)) {
-            lua::Options opt(L, 3, "stepspace.footplans", {"distance", "stance_ratio", "stance_width", "correct_drift"});
-            o.distance = opt.number("distance", o.distance);
-            o.stance_ratio = opt.number("stance_ratio", o.stance_ratio);
-            o.stance_width = opt.number("stance_width", o.stance_width);
-            o.correct_drift = opt.boolean("correct_drift", o.correct_drift);
-            if (!(o.stance_ratio > 0 && o.stance_ratio < 1)) opt.fail("stance_ratio", "a number between 0 and 1, exclusive");
-            if (!(o.distance >= 0 && o.distance < 1e6)) opt.fail("distance", "a distance in cm, 0 or more");
-            if (!(o.stance_width > 0 && o.stance_width < 1e4)) opt.fail("stance_width", "a positive width in cm");
-        }
-        FootplanResult r = make_footplans(*plan, *song, o);
-        lua::push_object(L, kFootplan, std::make_shared<DancerFootplan>(std::move(r.footplan.leader)));
-        lua::push_object(L, kFootplan, std::make_shared<DancerFootplan>(std::move(r.footplan.partner)));
-        lua_createtable(L, int(r.drifts.size()), 0);
-        for (size_t i = 0; i < r.drifts.size(); ++i) {
-            const MoveDrift& d = r.drifts[i];
-            lua_createtable(L, 0, 7);
-            lua::set_field(L, "dancer", d.dancer), lua::set_field(L, "move", d.move);
-            lua::set_field(L, "first_beat", d.first_beat), lua::set_field(L, "last_beat", d.last_beat);
-            lua::set_field(L, "distance", d.distance), lua::set_field(L, "degrees", d.degrees);
-            lua::set_field_bool(L, "corrected", d.corrected);
-            lua_rawseti(L, -2, lua_Integer(i + 1));
-        }
-        return 3;
-    });
-}
 
-int load_footplan(lua_State* L) {
-    return lua::guard(L, [&] {
-        lua::push_object(L, kFootplan, std::make_shared<DancerFootplan>(read_footplan_csv(lua::check_string(L, 1))));
-        return 1;
-    });
-}
 
-int save(lua_State* L) {
+int w_Footplan_save(lua_State* L) {
     return lua::guard(L, [&] { write_footplan_csv(lua::check_string(L, 2), *self(L)); return 0; });
 }
-int dancer(lua_State* L) {
+int w_Footplan_dancer(lua_State* L) {
     return lua::guard(L, [&] { lua_pushstring(L, self(L)->dancer.c_str()); return 1; });
 }
-int duration(lua_State* L) {
+int w_Footplan_duration(lua_State* L) {
     return lua::guard(L, [&] { lua_pushnumber(L, self(L)->duration); return 1; });
 }
-int size(lua_State* L) {
+int w_Footplan_size(lua_State* L) {
     return lua::guard(L, [&] { lua_pushinteger(L, lua_Integer(self(L)->steps.size())); return 1; });
 }
 
-int start(lua_State* L) {
+int w_Footplan_start(lua_State* L) {
     return lua::guard(L, [&] {
         const DancerFootplan& fp = *self(L);
         lua_createtable(L, 0, 2);
@@ -94,7 +57,7 @@ int start(lua_State* L) {
     });
 }
 
-int steps(lua_State* L) {
+int w_Footplan_steps(lua_State* L) {
     return lua::guard(L, [&] {
         const DancerFootplan& fp = *self(L);
         lua_createtable(L, int(fp.steps.size()), 0);
@@ -115,13 +78,50 @@ int steps(lua_State* L) {
 
 } // namespace
 
-// Called with the module table on top of the stack.
-void open_footplan_api(lua_State* L) {
-    static const luaL_Reg methods[] = {{"save", save},   {"dancer", dancer}, {"duration", duration}, {"size", size},
-                                       {"start", start}, {"steps", steps},   {nullptr, nullptr}};
-    lua::define_class<DancerFootplan>(L, kFootplan, methods);
-    static const luaL_Reg functions[] = {{"footplans", footplans}, {"load_footplan", load_footplan}, {nullptr, nullptr}};
-    luaL_setfuncs(L, functions, 0);
+int w_footplans(lua_State* L) {
+    return lua::guard(L, [&] {
+        const auto& plan = lua::check_object<DancePlan>(L, 1);
+        const auto& song = lua::check_object<Song>(L, 2);
+        FootplanOptions o;
+        if (!lua_isnoneornil(L, 3)) {
+            lua::Options opt(L, 3, "stepspace.footplans", {"distance", "stance_ratio", "stance_width", "correct_drift"});
+            o.distance = opt.number("distance", o.distance);
+            o.stance_ratio = opt.number("stance_ratio", o.stance_ratio);
+            o.stance_width = opt.number("stance_width", o.stance_width);
+            o.correct_drift = opt.boolean("correct_drift", o.correct_drift);
+            if (!(o.stance_ratio > 0 && o.stance_ratio < 1)) opt.fail("stance_ratio", "a number between 0 and 1, exclusive");
+            if (!(o.distance >= 0 && o.distance < 1e6)) opt.fail("distance", "a distance in cm, 0 or more");
+            if (!(o.stance_width > 0 && o.stance_width < 1e4)) opt.fail("stance_width", "a positive width in cm");
+        }
+        FootplanResult r = make_footplans(*plan, *song, o);
+        lua::push_object(L, std::make_shared<DancerFootplan>(std::move(r.footplan.leader)));
+        lua::push_object(L, std::make_shared<DancerFootplan>(std::move(r.footplan.partner)));
+        lua_createtable(L, int(r.drifts.size()), 0);
+        for (size_t i = 0; i < r.drifts.size(); ++i) {
+            const MoveDrift& d = r.drifts[i];
+            lua_createtable(L, 0, 7);
+            lua::set_field(L, "dancer", d.dancer), lua::set_field(L, "move", d.move);
+            lua::set_field(L, "first_beat", d.first_beat), lua::set_field(L, "last_beat", d.last_beat);
+            lua::set_field(L, "distance", d.distance), lua::set_field(L, "degrees", d.degrees);
+            lua::set_field_bool(L, "corrected", d.corrected);
+            lua_rawseti(L, -2, lua_Integer(i + 1));
+        }
+        return 3;
+    });
+}
+
+int w_load_footplan(lua_State* L) {
+    return lua::guard(L, [&] {
+        lua::push_object(L, std::make_shared<DancerFootplan>(read_footplan_csv(lua::check_string(L, 1))));
+        return 1;
+    });
+}
+
+void define_footplan_class(lua_State* L) {
+    static const luaL_Reg methods[] = {{"save", w_Footplan_save},   {"dancer", w_Footplan_dancer}, {"duration", w_Footplan_duration},
+                                       {"size", w_Footplan_size},   {"start", w_Footplan_start},   {"steps", w_Footplan_steps},
+                                       {nullptr, nullptr}};
+    lua::define_class<DancerFootplan>(L, methods);
 }
 
 } // namespace duet::stepspace

@@ -1,4 +1,4 @@
-// Lua binding of duet.Motion and the stepspace module's motion functions.
+// Lua binding of duet.Motion (its methods) and the module functions that make motions.
 //
 //   stepspace.load_bvh(path [, {scale=1, drop_tpose=false}]) -> Motion
 //   stepspace.procedural_clips() -> { {name=, motion=}, ... }   (the built-in set, made in memory)
@@ -11,63 +11,34 @@
 #include "contacts.h"
 #include "procedural_steps.h"
 
+#include "wrap_stepspace.h"
+
 #include "duet/luax.h"
 
 namespace duet::stepspace {
 
-int open_database_api(lua_State* L);  // wrap_StepDatabase.cpp: adds its functions to the module
-
 namespace {
 
-constexpr const char* kMotion = "duet.Motion";
+const std::shared_ptr<Motion>& self(lua_State* L) { return lua::check_object<Motion>(L, 1); }
 
-const std::shared_ptr<Motion>& self(lua_State* L) { return lua::check_object<Motion>(L, 1, kMotion); }
 
-int load_bvh(lua_State* L) {
-    return lua::guard(L, [&] {
-        std::string path = lua::check_string(L, 1);
-        BvhOptions o;
-        if (!lua_isnoneornil(L, 2)) {
-            lua::Options opt(L, 2, "stepspace.load_bvh", {"scale", "drop_tpose"});
-            o.scale = opt.number("scale", 1.0);
-            o.drop_tpose = opt.boolean("drop_tpose", false);
-        }
-        lua::push_object(L, kMotion, std::make_shared<Motion>(read_bvh(path, o)));
-        return 1;
-    });
-}
 
-int procedural_clips(lua_State* L) {
-    return lua::guard(L, [&] {
-        std::vector<ProceduralClip> clips = make_builtin_clips();
-        lua_createtable(L, int(clips.size()), 0);
-        for (size_t i = 0; i < clips.size(); ++i) {
-            lua_createtable(L, 0, 2);
-            lua::set_field(L, "name", clips[i].name);
-            lua::push_object(L, kMotion, std::make_shared<Motion>(std::move(clips[i].motion)));
-            lua_setfield(L, -2, "motion");
-            lua_rawseti(L, -2, lua_Integer(i + 1));
-        }
-        return 1;
-    });
-}
-
-int frames(lua_State* L) {
+int w_Motion_frames(lua_State* L) {
     return lua::guard(L, [&] { lua_pushinteger(L, self(L)->frames()); return 1; });
 }
-int fps(lua_State* L) {
+int w_Motion_fps(lua_State* L) {
     return lua::guard(L, [&] { lua_pushnumber(L, self(L)->fps()); return 1; });
 }
-int frame_time(lua_State* L) {
+int w_Motion_frame_time(lua_State* L) {
     return lua::guard(L, [&] { lua_pushnumber(L, self(L)->frame_time); return 1; });
 }
-int duration(lua_State* L) {
+int w_Motion_duration(lua_State* L) {
     return lua::guard(L, [&] { lua_pushnumber(L, self(L)->duration()); return 1; });
 }
-int tpose(lua_State* L) {
+int w_Motion_tpose_first_frame(lua_State* L) {
     return lua::guard(L, [&] { lua_pushboolean(L, self(L)->tpose_first_frame); return 1; });
 }
-int joints(lua_State* L) {
+int w_Motion_joints(lua_State* L) {
     return lua::guard(L, [&] {
         const Skeleton& s = self(L)->skeleton;
         lua_createtable(L, s.size(), 0);
@@ -79,7 +50,7 @@ int joints(lua_State* L) {
     });
 }
 
-int pose(lua_State* L) {
+int w_Motion_pose(lua_State* L) {
     return lua::guard(L, [&] {
         const Motion& m = *self(L);
         const WorldPose w = m.world_pose(lua::check_number(L, 2));
@@ -96,7 +67,7 @@ int pose(lua_State* L) {
     });
 }
 
-int save_bvh(lua_State* L) {
+int w_Motion_save_bvh(lua_State* L) {
     return lua::guard(L, [&] {
         const Motion& m = *self(L);
         std::string path = lua::check_string(L, 2);
@@ -111,7 +82,7 @@ int save_bvh(lua_State* L) {
     });
 }
 
-int contacts(lua_State* L) {
+int w_Motion_contacts(lua_State* L) {
     return lua::guard(L, [&] {
         const Motion& m = *self(L);
         ContactResult r = detect_contacts(m);
@@ -134,17 +105,41 @@ int contacts(lua_State* L) {
 
 } // namespace
 
-int open_module(lua_State* L) {
+int w_load_bvh(lua_State* L) {
     return lua::guard(L, [&] {
-        static const luaL_Reg methods[] = {{"frames", frames}, {"fps", fps}, {"frame_time", frame_time}, {"duration", duration},
-                                           {"joints", joints}, {"tpose_first_frame", tpose}, {"pose", pose},
-                                           {"save_bvh", save_bvh}, {"contacts", contacts}, {nullptr, nullptr}};
-        lua::define_class<Motion>(L, kMotion, methods);
-        static const luaL_Reg functions[] = {{"load_bvh", load_bvh}, {"procedural_clips", procedural_clips}, {nullptr, nullptr}};
-        lua::new_module(L, functions);
-        open_database_api(L);
+        std::string path = lua::check_string(L, 1);
+        BvhOptions o;
+        if (!lua_isnoneornil(L, 2)) {
+            lua::Options opt(L, 2, "stepspace.load_bvh", {"scale", "drop_tpose"});
+            o.scale = opt.number("scale", 1.0);
+            o.drop_tpose = opt.boolean("drop_tpose", false);
+        }
+        lua::push_object(L, std::make_shared<Motion>(read_bvh(path, o)));
         return 1;
     });
+}
+
+int w_procedural_clips(lua_State* L) {
+    return lua::guard(L, [&] {
+        std::vector<ProceduralClip> clips = make_builtin_clips();
+        lua_createtable(L, int(clips.size()), 0);
+        for (size_t i = 0; i < clips.size(); ++i) {
+            lua_createtable(L, 0, 2);
+            lua::set_field(L, "name", clips[i].name);
+            lua::push_object(L, std::make_shared<Motion>(std::move(clips[i].motion)));
+            lua_setfield(L, -2, "motion");
+            lua_rawseti(L, -2, lua_Integer(i + 1));
+        }
+        return 1;
+    });
+}
+
+void define_motion_class(lua_State* L) {
+    static const luaL_Reg methods[] = {{"frames", w_Motion_frames}, {"fps", w_Motion_fps}, {"frame_time", w_Motion_frame_time},
+                                       {"duration", w_Motion_duration}, {"joints", w_Motion_joints},
+                                       {"tpose_first_frame", w_Motion_tpose_first_frame}, {"pose", w_Motion_pose},
+                                       {"save_bvh", w_Motion_save_bvh}, {"contacts", w_Motion_contacts}, {nullptr, nullptr}};
+    lua::define_class<Motion>(L, methods);
 }
 
 } // namespace duet::stepspace

@@ -10,52 +10,23 @@
 //   Lengths in cm, angles in radians, times in seconds; missing parameters count as 0.
 #include "step_database.h"
 
+#include "wrap_stepspace.h"
+
 #include "duet/luax.h"
 
 namespace duet::stepspace {
 
 namespace {
 
-constexpr const char* kDatabase = "duet.StepDatabase";
+const std::shared_ptr<StepDatabase>& self(lua_State* L) { return lua::check_object<StepDatabase>(L, 1); }
 
-const std::shared_ptr<StepDatabase>& self(lua_State* L) { return lua::check_object<StepDatabase>(L, 1, kDatabase); }
 
-int database(lua_State* L) {
-    return lua::guard(L, [&] {
-        if (lua_isnoneornil(L, 1)) {
-            lua::push_object(L, kDatabase, std::make_shared<StepDatabase>(builtin_database()));
-            return 1;
-        }
-        lua::check_table(L, 1);
-        std::vector<std::string> paths;
-        const lua_Integer n = luaL_len(L, 1);
-        for (lua_Integer i = 1; i <= n; ++i) {
-            if (lua_rawgeti(L, 1, i) != LUA_TSTRING) {
-                std::string got = luaL_typename(L, -1);
-                lua_pop(L, 1);
-                throw lua::ArgError("stepspace.database: entry " + std::to_string(i) + ": a BVH path (string) expected, got " + got);
-            }
-            paths.push_back(lua_tostring(L, -1));
-            lua_pop(L, 1);
-        }
-        if (paths.empty()) throw lua::ArgError("stepspace.database: an empty list (expected BVH paths, or no argument for the built-in set)");
-        lua::push_object(L, kDatabase, std::make_shared<StepDatabase>(StepDatabase::from_files(paths)));
-        return 1;
-    });
-}
 
-int load_database(lua_State* L) {
-    return lua::guard(L, [&] {
-        lua::push_object(L, kDatabase, std::make_shared<StepDatabase>(StepDatabase::load(lua::check_string(L, 1))));
-        return 1;
-    });
-}
-
-int size(lua_State* L) {
+int w_StepDatabase_size(lua_State* L) {
     return lua::guard(L, [&] { lua_pushinteger(L, self(L)->size()); return 1; });
 }
 
-int clips(lua_State* L) {
+int w_StepDatabase_clips(lua_State* L) {
     return lua::guard(L, [&] {
         const auto& c = self(L)->clips();
         lua_createtable(L, int(c.size()), 0);
@@ -67,11 +38,11 @@ int clips(lua_State* L) {
     });
 }
 
-int save(lua_State* L) {
+int w_StepDatabase_save(lua_State* L) {
     return lua::guard(L, [&] { self(L)->save(lua::check_string(L, 2)); return 0; });
 }
 
-int query(lua_State* L) {
+int w_StepDatabase_query(lua_State* L) {
     return lua::guard(L, [&] {
         const StepDatabase& db = *self(L);
         lua::Options o(L, 2, "StepDatabase:query", {"foot", "k", "f0x", "f0z", "f0yaw", "f1x", "f1z", "f1yaw",
@@ -106,13 +77,41 @@ int query(lua_State* L) {
 
 } // namespace
 
-// Called by open_module with the module table on top of the stack.
-int open_database_api(lua_State* L) {
-    static const luaL_Reg methods[] = {{"size", size}, {"clips", clips}, {"save", save}, {"query", query}, {nullptr, nullptr}};
-    lua::define_class<StepDatabase>(L, kDatabase, methods);
-    static const luaL_Reg functions[] = {{"database", database}, {"load_database", load_database}, {nullptr, nullptr}};
-    luaL_setfuncs(L, functions, 0);
-    return 0;
+int w_database(lua_State* L) {
+    return lua::guard(L, [&] {
+        if (lua_isnoneornil(L, 1)) {
+            lua::push_object(L, std::make_shared<StepDatabase>(builtin_database()));
+            return 1;
+        }
+        lua::check_table(L, 1);
+        std::vector<std::string> paths;
+        const lua_Integer n = luaL_len(L, 1);
+        for (lua_Integer i = 1; i <= n; ++i) {
+            if (lua_rawgeti(L, 1, i) != LUA_TSTRING) {
+                std::string got = luaL_typename(L, -1);
+                lua_pop(L, 1);
+                throw lua::ArgError("stepspace.database: entry " + std::to_string(i) + ": a BVH path (string) expected, got " + got);
+            }
+            paths.push_back(lua_tostring(L, -1));
+            lua_pop(L, 1);
+        }
+        if (paths.empty()) throw lua::ArgError("stepspace.database: an empty list (expected BVH paths, or no argument for the built-in set)");
+        lua::push_object(L, std::make_shared<StepDatabase>(StepDatabase::from_files(paths)));
+        return 1;
+    });
+}
+
+int w_load_database(lua_State* L) {
+    return lua::guard(L, [&] {
+        lua::push_object(L, std::make_shared<StepDatabase>(StepDatabase::load(lua::check_string(L, 1))));
+        return 1;
+    });
+}
+
+void define_database_class(lua_State* L) {
+    static const luaL_Reg methods[] = {{"size", w_StepDatabase_size}, {"clips", w_StepDatabase_clips}, {"save", w_StepDatabase_save},
+                                       {"query", w_StepDatabase_query}, {nullptr, nullptr}};
+    lua::define_class<StepDatabase>(L, methods);
 }
 
 } // namespace duet::stepspace

@@ -12,6 +12,8 @@
 //   windows, frames. `couples` measures a set of real couples pooled (a real-vs-real baseline).
 #include "naturalness.h"
 
+#include "wrap_stepspace.h"
+
 #include "duet/luax.h"
 
 #include <cmath>
@@ -57,7 +59,7 @@ constexpr const char* kCoupleList = "a list of {leader = duet.Motion, partner = 
 const Motion* motion_field(lua_State* L, const lua::Options& o, const char* option, const char* key, const char* expected,
                            std::vector<std::shared_ptr<Motion>>& keep) {
     lua_getfield(L, -1, key);
-    auto m = lua::test_object<Motion>(L, -1, "duet.Motion");
+    auto m = lua::test_object<Motion>(L, -1);
     lua_pop(L, 1);
     if (!m) o.fail(option, expected);
     keep.push_back(m);
@@ -82,7 +84,10 @@ std::vector<Couple> couples_option(lua_State* L, const lua::Options& o, const ch
     return set;
 }
 
-int naturalness_lua(lua_State* L) {
+
+} // namespace
+
+int w_naturalness(lua_State* L) {
     return lua::guard(L, [&] {
         lua::Options o(L, 1, "stepspace.naturalness", {"leader", "partner", "couples", "reference"});
         std::vector<std::shared_ptr<Motion>> keep;
@@ -114,14 +119,6 @@ int naturalness_lua(lua_State* L) {
         lua::set_field(L, "reference_windows", r.reference_windows);
         return 1;
     });
-}
-
-} // namespace
-
-// Adds naturalness to the module table on top of the stack.
-void open_naturalness_api(lua_State* L) {
-    lua_pushcfunction(L, naturalness_lua);
-    lua_setfield(L, -2, "naturalness");
 }
 
 } // namespace duet::stepspace

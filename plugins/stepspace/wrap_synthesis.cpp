@@ -13,6 +13,8 @@
 #include "evaluate.h"
 #include "synthesis.h"
 
+#include "wrap_stepspace.h"
+
 #include "duet/luax.h"
 
 #include <cmath>
@@ -57,15 +59,19 @@ void push_dancer(lua_State* L, const DancerEvaluation& e) {
 // The footplan value at the top of the stack, or nullptr for nil.
 std::shared_ptr<DancerFootplan> footplan_at(lua_State* L, int idx, const lua::Options& o) {
     if (lua_isnil(L, idx)) return nullptr;
-    auto fp = lua::test_object<DancerFootplan>(L, idx, "duet.Footplan");
+    auto fp = lua::test_object<DancerFootplan>(L, idx);
     if (!fp) o.fail("footplans", "{leader, partner} of duet.Footplan");
     return fp;
 }
 
-int synthesize_lua(lua_State* L) {
+
+
+} // namespace
+
+int w_synthesize(lua_State* L) {
     return lua::guard(L, [&] {
-        const auto& fp = lua::check_object<DancerFootplan>(L, 1, "duet.Footplan");
-        const auto& db = lua::check_object<StepDatabase>(L, 2, "duet.StepDatabase");
+        const auto& fp = lua::check_object<DancerFootplan>(L, 1);
+        const auto& db = lua::check_object<StepDatabase>(L, 2);
         SynthesisOptions so;
         if (!lua_isnoneornil(L, 3)) {
             lua::Options o(L, 3, "stepspace.synthesize", {"fps", "seed", "role", "candidates", "continuity", "variety", "timing_weight",
@@ -91,7 +97,7 @@ int synthesize_lua(lua_State* L) {
         }
         SynthesisReport report;
         auto motion = std::make_shared<Motion>(synthesize(*fp, *db, so, &report));
-        lua::push_object(L, "duet.Motion", std::move(motion));
+        lua::push_object(L, std::move(motion));
         lua_createtable(L, 0, 6);
         lua::set_field(L, "role", report.role);
         lua::set_field(L, "steps", int(report.chosen.size()));
@@ -111,20 +117,11 @@ int synthesize_lua(lua_State* L) {
     });
 }
 
-int evaluate_lua(lua_State* L) {
+int w_evaluate(lua_State* L) {
     return lua::guard(L, [&] {
         lua::Options o(L, 1, "stepspace.evaluate", {"leader", "partner", "footplans", "song"});
-        o.require("leader");
-        o.push("leader");
-        auto leader = lua::test_object<Motion>(L, -1, "duet.Motion");
-        if (!leader) o.fail("leader", "duet.Motion");
-        lua_pop(L, 1);
-        std::shared_ptr<Motion> partner;
-        if (o.push("partner") != LUA_TNIL) {
-            partner = lua::test_object<Motion>(L, -1, "duet.Motion");
-            if (!partner) o.fail("partner", "duet.Motion");
-        }
-        lua_pop(L, 1);
+        auto leader = o.object<Motion>("leader", true);
+        auto partner = o.object<Motion>("partner");
         std::shared_ptr<DancerFootplan> plans[2];
         const int t = o.push("footplans");
         if (t == LUA_TTABLE) {
@@ -137,12 +134,7 @@ int evaluate_lua(lua_State* L) {
             o.fail("footplans", "{leader, partner} of duet.Footplan");
         }
         lua_pop(L, 1);
-        std::shared_ptr<Song> song;
-        if (o.push("song") != LUA_TNIL) {
-            song = lua::test_object<Song>(L, -1, "duet.Song");
-            if (!song) o.fail("song", "duet.Song");
-        }
-        lua_pop(L, 1);
+        auto song = o.object<Song>("song");
 
         const DancerEvaluation el = evaluate_dancer(*leader, plans[0].get(), song.get());
         lua_createtable(L, 0, 3);
@@ -166,20 +158,6 @@ int evaluate_lua(lua_State* L) {
         }
         return 1;
     });
-}
-
-} // namespace
-
-void open_footplan_api(lua_State* L);      // wrap_Footplan.cpp
-void open_naturalness_api(lua_State* L);   // wrap_naturalness.cpp
-
-// Adds footplans, load_footplan, synthesize, evaluate and naturalness to the module table on top of the stack.
-int open_synthesis_api(lua_State* L) {
-    open_footplan_api(L);
-    open_naturalness_api(L);
-    static const luaL_Reg functions[] = {{"synthesize", synthesize_lua}, {"evaluate", evaluate_lua}, {nullptr, nullptr}};
-    luaL_setfuncs(L, functions, 0);
-    return 0;
 }
 
 } // namespace duet::stepspace

@@ -8,6 +8,7 @@
 #include "audio.h"
 
 #include "duet/files.h"
+#include "duet/lua_classes.h"
 #include "duet/luax.h"
 
 #include <cmath>
@@ -19,26 +20,6 @@ namespace duet::viewer {
 
 namespace {
 
-constexpr const char* kMotion = "duet.Motion";
-constexpr const char* kPlan = "duet.DancePlan";
-constexpr const char* kSong = "duet.Song";
-constexpr const char* kFootplan = "duet.Footplan";
-
-// An optional object field of the options table, checked against its class.
-template <class T>
-std::shared_ptr<T> object_field(lua_State* L, const lua::Options& o, const char* key, const char* cls) {
-    int type = o.push(key);
-    std::shared_ptr<T> obj;
-    if (type != LUA_TNIL) {
-        obj = lua::test_object<T>(L, -1, cls);
-        if (!obj) {
-            lua_pop(L, 1);
-            o.fail(key, cls);
-        }
-    }
-    lua_pop(L, 1);
-    return obj;
-}
 
 // footplans = {leader_footplan, partner_footplan}: two duet.Footplan (one dancer each).
 bool footplans_field(lua_State* L, const lua::Options& o, Footplan& out) {
@@ -53,7 +34,7 @@ bool footplans_field(lua_State* L, const lua::Options& o, Footplan& out) {
     DancerFootplan* parts[2] = {&out.leader, &out.partner};
     for (int i = 0; i < 2; ++i) {
         lua_rawgeti(L, -1, i + 1);
-        auto fp = lua::test_object<DancerFootplan>(L, -1, kFootplan);
+        auto fp = lua::test_object<DancerFootplan>(L, -1);
         lua_pop(L, 1);
         if (!fp) {
             lua_pop(L, 1);
@@ -67,10 +48,10 @@ bool footplans_field(lua_State* L, const lua::Options& o, Footplan& out) {
 
 Couple couple_from(lua_State* L, const lua::Options& o) {
     Couple c;
-    c.leader = object_field<Motion>(L, o, "leader", kMotion);
-    c.partner = object_field<Motion>(L, o, "partner", kMotion);
-    c.plan = object_field<DancePlan>(L, o, "plan", kPlan);
-    c.song = object_field<Song>(L, o, "song", kSong);
+    c.leader = o.object<Motion>("leader");
+    c.partner = o.object<Motion>("partner");
+    c.plan = o.object<DancePlan>("plan");
+    c.song = o.object<Song>("song");
     Footplan fp;
     bool have = footplans_field(L, o, fp);
     c.finish(have ? &fp : nullptr);
@@ -106,7 +87,7 @@ CameraPreset camera_field(const lua::Options& o) {
 
 #define VIEWER_COUPLE_KEYS "leader", "partner", "plan", "song", "footplans"
 
-int l_render(lua_State* L) {
+int w_render(lua_State* L) {
     return lua::guard(L, [&] {
         lua::Options o(L, 1, "viewer.render",
                        {VIEWER_COUPLE_KEYS, "frames", "video", "size", "fps", "from", "to", "audio", "soundfont", "samples",
@@ -139,7 +120,7 @@ int l_render(lua_State* L) {
     });
 }
 
-int l_snapshot(lua_State* L) {
+int w_snapshot(lua_State* L) {
     return lua::guard(L, [&] {
         lua::Options o(L, 1, "viewer.snapshot",
                        {VIEWER_COUPLE_KEYS, "time", "path", "size", "samples", "camera", "hud", "footprints", "context"});
@@ -162,9 +143,9 @@ int l_snapshot(lua_State* L) {
 }
 
 // viewer.chart(plan, path [, {leader_fp, partner_fp} | {footplans = {...}, columns = n, panel = px}])
-int l_chart(lua_State* L) {
+int w_chart(lua_State* L) {
     return lua::guard(L, [&] {
-        auto plan = lua::check_object<DancePlan>(L, 1, kPlan);
+        auto plan = lua::check_object<DancePlan>(L, 1);
         std::string path = lua::check_string(L, 2);
         Couple c;
         c.plan = plan;
@@ -194,7 +175,7 @@ int l_chart(lua_State* L) {
     });
 }
 
-int l_mannequin(lua_State* L) {
+int w_mannequin(lua_State* L) {
     return lua::guard(L, [&] {
         lua::Options o(L, 1, "viewer.mannequin", {"x", "z", "yaw", "seconds", "fps", "period", "dancer"});
         std::string dancer = o.choice("dancer", "leader", {"leader", "partner"});
@@ -206,7 +187,7 @@ int l_mannequin(lua_State* L) {
         double yaw = o.number("yaw", partner ? M_PI : 0.0);
         auto m = std::make_shared<Motion>(mannequin_motion(x, o.number("z", 0), yaw, seconds, fps, o.number("period", 1.0)));
         m->source = "viewer.mannequin";
-        lua::push_object(L, kMotion, std::move(m));
+        lua::push_object(L, std::move(m));
         return 1;
     });
 }
@@ -227,15 +208,15 @@ struct Regenerate {
             lua_pop(L, 1);
             return false;
         }
-        auto leader = lua::test_object<Motion>(L, -4, kMotion);
-        auto partner = lua::test_object<Motion>(L, -3, kMotion);
-        auto plan = lua::test_object<DancePlan>(L, -2, kPlan);
+        auto leader = lua::test_object<Motion>(L, -4);
+        auto partner = lua::test_object<Motion>(L, -3);
+        auto plan = lua::test_object<DancePlan>(L, -2);
         Footplan footplan;
         bool have_footplans = lua_istable(L, -1) && lua_rawlen(L, -1) == 2;
         DancerFootplan* parts[2] = {&footplan.leader, &footplan.partner};
         for (int i = 0; have_footplans && i < 2; ++i) {
             lua_rawgeti(L, -1, i + 1);
-            auto fp = lua::test_object<DancerFootplan>(L, -1, kFootplan);
+            auto fp = lua::test_object<DancerFootplan>(L, -1);
             lua_pop(L, 1);
             if (fp) *parts[i] = *fp;
             else have_footplans = false;
@@ -255,7 +236,7 @@ struct Regenerate {
     }
 };
 
-int l_show(lua_State* L) {
+int w_show(lua_State* L) {
     int ref = LUA_NOREF;
     int n = lua::guard(L, [&] {
         lua::Options o(L, 1, "viewer.show",
@@ -291,11 +272,11 @@ int l_show(lua_State* L) {
 }
 
 const luaL_Reg kFunctions[] = {
-    {"show", l_show},
-    {"render", l_render},
-    {"snapshot", l_snapshot},
-    {"chart", l_chart},
-    {"mannequin", l_mannequin},
+    {"show", w_show},
+    {"render", w_render},
+    {"snapshot", w_snapshot},
+    {"chart", w_chart},
+    {"mannequin", w_mannequin},
     {nullptr, nullptr},
 };
 

@@ -61,6 +61,18 @@ long long opt_integer(lua_State* L, int arg, long long def);
 
 // ---- classes ---------------------------------------------------------------------------
 
+// The Lua class name (the named metatable) of a C++ type, defined once beside the type, the way
+// lauxlib defines LUA_FILEHANDLE once: the vocabulary types in duet/lua_classes.h, a plug-in's
+// own types in its wrap_<plugin>.h. The overloads below without a name use it, so a type and its
+// name cannot be paired wrongly (which would be undefined behaviour).
+template <class T>
+inline constexpr const char* class_name = nullptr;
+template <class T>
+constexpr const char* named() {
+    static_assert(class_name<T> != nullptr, "no duet::lua::class_name<T> for this type (define it beside the type)");
+    return class_name<T>;
+}
+
 // Creates (or extends) the metatable `name` with these methods on __index, a __gc that
 // releases the shared_ptr<T>, and a __tostring "name: 0x...". Call once per binding file.
 template <class T>
@@ -77,6 +89,16 @@ const std::shared_ptr<T>& check_object(lua_State* L, int arg, const char* name);
 // The object if the value at `arg` carries metatable `name`, else nullptr.
 template <class T>
 std::shared_ptr<T> test_object(lua_State* L, int arg, const char* name);
+
+// The same four with the type's own class_name<T>.
+template <class T>
+void define_class(lua_State* L, const luaL_Reg* methods) { define_class<T>(L, named<T>(), methods); }
+template <class T>
+void push_object(lua_State* L, std::shared_ptr<T> object) { push_object<T>(L, named<T>(), std::move(object)); }
+template <class T>
+const std::shared_ptr<T>& check_object(lua_State* L, int arg) { return check_object<T>(L, arg, named<T>()); }
+template <class T>
+std::shared_ptr<T> test_object(lua_State* L, int arg) { return test_object<T>(L, arg, named<T>()); }
 
 // ---- option tables ---------------------------------------------------------------------
 
@@ -101,6 +123,10 @@ public:
     int push(const char* key) const;
     // A required field (an error says so when missing).
     void require(const char* key) const;
+    // An object field of class class_name<T>: nullptr when absent (an error when `required`),
+    // an error naming the class when it is something else.
+    template <class T>
+    std::shared_ptr<T> object(const char* key, bool required = false) const;
     int index() const { return arg_; }
     const std::string& function_name() const { return fname_; }
     [[noreturn]] void fail(const char* key, std::string_view expected) const;
@@ -165,6 +191,19 @@ const std::shared_ptr<T>& check_object(lua_State* L, int arg, const char* name) 
     auto* slot = static_cast<std::shared_ptr<T>*>(luaL_testudata(L, arg, name));
     if (!slot || !*slot) detail::object_error(L, arg, name);
     return *slot;
+}
+
+template <class T>
+std::shared_ptr<T> Options::object(const char* key, bool required) const {
+    if (required) require(key);
+    if (push(key) == LUA_TNIL) {
+        lua_pop(L_, 1);
+        return nullptr;
+    }
+    std::shared_ptr<T> obj = test_object<T>(L_, -1);
+    lua_pop(L_, 1);
+    if (!obj) fail(key, named<T>());
+    return obj;
 }
 
 } // namespace duet::lua
