@@ -13,6 +13,12 @@ target_include_directories(duet_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/model/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
+# The audio decoder (duet/audio_file.h) is a static part of the model of its own, linked by the
+# plug-ins that decode audio (midi, viewer), so that the host never loads libsndfile.
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET GLOBAL sndfile)
+add_library(duet_audio_file STATIC model/audio/audio_file.cpp)
+target_link_libraries(duet_audio_file PUBLIC libduet PkgConfig::SNDFILE)
+
 file(GLOB DUET_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_library(libduet SHARED ${DUET_CORE_SOURCES} $<TARGET_OBJECTS:duet_model>)
 add_library(duet::libduet ALIAS libduet)

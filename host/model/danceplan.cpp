@@ -1,6 +1,8 @@
 // danceplan.cpp: the small helpers of the DancePlan vocabulary type (duet/danceplan.h).
 #include "duet/danceplan.h"
 
+#include "duet/text.h"
+
 namespace duet {
 
 const char* ik_hand_name(IKHand hand) {
@@ -13,18 +15,9 @@ const char* ik_hand_name(IKHand hand) {
     return "None";
 }
 
-static bool same_letters(std::string_view a, std::string_view b) {
-    if (a.size() != b.size()) return false;
-    for (size_t i = 0; i < a.size(); ++i) {
-        auto lower = [](char c) { return (c >= 'A' && c <= 'Z') ? char(c - 'A' + 'a') : c; };
-        if (lower(a[i]) != lower(b[i])) return false;
-    }
-    return true;
-}
-
 bool ik_hand_from_name(std::string_view name, IKHand& hand) {
     for (IKHand h : {IKHand::Both, IKHand::Left, IKHand::Right}) {
-        if (same_letters(name, ik_hand_name(h))) {
+        if (same_ignoring_case(name, ik_hand_name(h))) {
             hand = h;
             return true;
         }

@@ -1,6 +1,8 @@
 // Message formatting shared by every reader (duet/error.h).
 #include "duet/error.h"
 
+#include "duet/text.h"
+
 #include <algorithm>
 
 namespace duet {
@@ -22,7 +24,6 @@ std::string at_byte(std::string_view path, long long offset, std::string_view me
 
 // Levenshtein distance, case-insensitive (names differ by case more often than by letters).
 static size_t edit_distance(std::string_view a, std::string_view b) {
-    auto lower = [](char c) { return (c >= 'A' && c <= 'Z') ? char(c - 'A' + 'a') : c; };
     std::vector<size_t> row(b.size() + 1);
     for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
     for (size_t i = 1; i <= a.size(); ++i) {
@@ -30,7 +31,7 @@ static size_t edit_distance(std::string_view a, std::string_view b) {
         row[0] = i;
         for (size_t j = 1; j <= b.size(); ++j) {
             size_t above = row[j];
-            size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
+            size_t cost = lower_ascii(a[i - 1]) == lower_ascii(b[j - 1]) ? 0 : 1;
             row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + cost});
             diagonal = above;
         }

@@ -98,7 +98,7 @@ Model build_model(const Rules& rules, const MoveSet& moves, const std::string& f
     m.categories.resize(rules.categories.size());
     for (size_t c = 0; c < rules.categories.size(); ++c) {
         const Category& cat = rules.categories[c];
-        if (equal_nocase(cat.type, "Ending")) m.ending = int(c);
+        if (same_ignoring_case(cat.type, "Ending")) m.ending = int(c);
         for (const Combo& combo : cat.combos) {
             ModelCombo mc;
             mc.combo = &combo;

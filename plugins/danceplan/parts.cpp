@@ -54,7 +54,7 @@ static bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c 
 int category_of_marker(const Rules& rules, const std::string& name) {
     for (size_t i = 0; i < rules.categories.size(); ++i) {
         const std::string& cat = rules.categories[i].type;
-        if (name.size() < cat.size() || !equal_nocase(std::string_view(name).substr(0, cat.size()), cat)) continue;
+        if (name.size() < cat.size() || !same_ignoring_case(std::string_view(name).substr(0, cat.size()), cat)) continue;
         if (name.size() == cat.size() || !is_letter(name[cat.size()])) return int(i);
     }
     return -1;

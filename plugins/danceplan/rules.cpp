@@ -22,7 +22,7 @@ std::vector<std::string> Rules::names() const {
 }
 int Rules::category(std::string_view type) const {
     for (size_t i = 0; i < categories.size(); ++i)
-        if (equal_nocase(categories[i].type, type)) return int(i);
+        if (same_ignoring_case(categories[i].type, type)) return int(i);
     return -1;
 }
 std::vector<std::string> Rules::category_names() const {

@@ -13,14 +13,6 @@ namespace duet::danceplan {
 using tinyxml2::XMLElement;
 using tinyxml2::XMLNode;
 
-bool equal_nocase(std::string_view a, std::string_view b) {
-    if (a.size() != b.size()) return false;
-    auto lower = [](char c) { return (c >= 'A' && c <= 'Z') ? char(c - 'A' + 'a') : c; };
-    for (size_t i = 0; i < a.size(); ++i)
-        if (lower(a[i]) != lower(b[i])) return false;
-    return true;
-}
-
 bool parse_integer(std::string_view s, long long& out) {
     const char* end = s.data() + s.size();
     auto r = std::from_chars(s.data(), end, out);
@@ -179,7 +171,7 @@ int XmlFile::choice(const XMLElement& e, const char* attr, std::initializer_list
     const char* v = required(e, attr);
     int i = 0;
     for (const char* c : choices) {
-        if (equal_nocase(v, c)) return i;
+        if (same_ignoring_case(v, c)) return i;
         ++i;
     }
     fail(e, std::string(attr) + "=" + quoted(v) + " (expected one of: " + join(choices) + ")");

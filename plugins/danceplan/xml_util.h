@@ -5,6 +5,8 @@
 // trailing junk, no "inf"); unknown attributes and elements are refused with the valid names.
 #pragma once
 
+#include "duet/text.h"  // same_ignoring_case
+
 #include <tinyxml2.h>
 
 #include <initializer_list>
@@ -68,8 +70,6 @@ bool parse_integer(std::string_view s, long long& out);
 bool parse_number(std::string_view s, double& out);
 // The shortest text that reads back as exactly `v` ("20", "-0.5", "0.333333").
 std::string format_number(double v);
-// Case-insensitive ASCII comparison.
-bool equal_nocase(std::string_view a, std::string_view b);
 
 template <class Fn>
 void XmlFile::for_each_child(const tinyxml2::XMLElement& e, std::initializer_list<const char*> known, Fn&& fn) const {

@@ -9,6 +9,7 @@
 
 #include "duet/lua_classes.h"
 #include "duet/luax.h"
+#include "duet/text.h"
 
 #include <algorithm>
 #include <cctype>
@@ -175,10 +176,7 @@ const luaL_Reg kMethods[] = {
 };
 
 bool is_audio_path(const std::string& path) {
-    auto dot = path.rfind('.');
-    if (dot == std::string::npos) return false;
-    std::string ext = path.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    const std::string ext = extension_of(path);
     return ext == "wav" || ext == "flac" || ext == "ogg" || ext == "mp3";
 }
 

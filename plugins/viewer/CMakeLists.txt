@@ -1,5 +1,5 @@
 # The viewer plug-in: window (GLFW + Dear ImGui), headless frames and video (EGL or a hidden
-# GLFW window, ffmpeg), the song's audio (FluidSynth, libsndfile) and the danceplan chart (SVG, PNG).
+# GLFW window, ffmpeg), the song's audio (FluidSynth; audio files decoded by duet/audio_file.h) and the danceplan chart (SVG, PNG).
 pkg_check_modules(VIEWER_DEPS REQUIRED IMPORTED_TARGET glfw3 opengl egl libpng)
 # FluidSynth: its headers only. The library is opened on the first sound (fluidsynth_loader.cpp),
 # since loading it and its ~70 dependencies took most of duet's start-up.
@@ -7,17 +7,10 @@ pkg_check_modules(FLUIDSYNTH REQUIRED fluidsynth)
 # Debian's libimgui-dev: a static, position-independent libimgui.a holding the core and the
 # backends (imgui_impl_glfw, imgui_impl_opengl3); its imgui.pc requires stb (libstb-dev).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-# libsndfile decodes songs that came from audio files, to play them in the window. The midi
-# plug-in's audio core defines the same target in its own folder; imported targets are local
-# to a folder, so the guard only avoids a second lookup when both are in this scope.
-if(NOT TARGET PkgConfig::SNDFILE)
-  pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
-endif()
-
 add_library(duet_viewer_core STATIC
   audio.cpp audio_file.cpp quiet_drivers.cpp camera.cpp chart.cpp context.cpp couple.cpp encoder.cpp font.cpp footprints.cpp
   image.cpp mannequin.cpp drawing.cpp render.cpp renderer.cpp scene.cpp window.cpp panel.cpp fluidsynth_loader.cpp)
-target_link_libraries(duet_viewer_core PUBLIC libduet PkgConfig::VIEWER_DEPS PkgConfig::IMGUI PkgConfig::SNDFILE)
+target_link_libraries(duet_viewer_core PUBLIC libduet PkgConfig::VIEWER_DEPS PkgConfig::IMGUI duet_audio_file)
 target_link_libraries(duet_viewer_core PUBLIC ${CMAKE_DL_LIBS})
 target_include_directories(duet_viewer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${FLUIDSYNTH_INCLUDE_DIRS})
 

@@ -1,12 +1,12 @@
-// audio_file.cpp: libsndfile decoding, and FluidSynth's audio driver fed from the decoded samples.
+// audio_file.cpp: FluidSynth's audio driver fed from a decoded audio file.
 #include "audio_file.h"
 
 #include "audio.h"
 
+#include "duet/audio_file.h"
 #include "duet/error.h"
 
 #include <fluidsynth.h>
-#include <sndfile.h>
 
 #include <algorithm>
 #include <atomic>
@@ -14,51 +14,8 @@
 
 namespace duet::viewer {
 
-namespace {
-
-// Closes the libsndfile handle however decoding ends.
-struct SndFile {
-    SNDFILE* file = nullptr;
-    ~SndFile() {
-        if (file) sf_close(file);
-    }
-};
-
-// More than three hours of audio is not a song; refusing it keeps memory bounded.
-constexpr double max_seconds = 3 * 3600.0;
-
-} // namespace
-
-DecodedAudioFile decode_audio_file(const std::string& path) {
-    SF_INFO info{};
-    SndFile f;
-    f.file = sf_open(path.c_str(), SFM_READ, &info);
-    if (!f.file) throw Error(path + ": cannot open the audio file (" + sf_strerror(nullptr) + ")");
-    if (info.samplerate <= 0 || info.channels <= 0)
-        throw Error(path + ": the audio file has no sample rate or no channels");
-    if (double(info.frames) > max_seconds * info.samplerate)
-        throw Error(path + ": the audio file is longer than 3 hours");
-    DecodedAudioFile out;
-    out.rate = info.samplerate;
-    out.channels = info.channels;
-    // Read in blocks until libsndfile stops: info.frames is only an estimate for some formats (MP3).
-    const sf_count_t block = 65536;
-    std::vector<float> buffer(size_t(block) * size_t(info.channels));
-    for (;;) {
-        sf_count_t got = sf_readf_float(f.file, buffer.data(), block);
-        if (got <= 0) break;
-        out.samples.insert(out.samples.end(), buffer.begin(), buffer.begin() + got * info.channels);
-        if (double(out.frames()) > max_seconds * info.samplerate)
-            throw Error(path + ": the audio file is longer than 3 hours");
-    }
-    if (sf_error(f.file) != SF_ERR_NO_ERROR)
-        throw Error(path + ": cannot read the audio file (" + sf_strerror(f.file) + ")");
-    if (out.samples.empty()) throw Error(path + ": the audio file has no samples");
-    return out;
-}
-
 struct AudioFilePlayer::Impl {
-    DecodedAudioFile audio;  // read-only once the driver runs
+    AudioFile audio;  // read-only once the driver runs
     fluid_settings_t* settings = nullptr;
     fluid_audio_driver_t* driver = nullptr;
     std::string status;
@@ -98,7 +55,7 @@ struct AudioFilePlayer::Impl {
 AudioFilePlayer::AudioFilePlayer(const std::string& path) : impl_(std::make_unique<Impl>()) {
     Impl& p = *impl_;
     try {
-        p.audio = decode_audio_file(path);
+        p.audio = read_audio_file(path);
         quiet_fluidsynth();  // this player reports failure in status() instead
         p.settings = new_fluid_settings();
         if (!p.settings) throw Error("viewer: cannot create FluidSynth settings");

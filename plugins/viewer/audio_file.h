@@ -1,5 +1,6 @@
-// audio_file.h: a song that came from an audio file (WAV, FLAC, OGG, MP3), decoded with
-// libsndfile and played live in the window through FluidSynth's audio driver.
+// audio_file.h: a song that came from an audio file (WAV, FLAC, OGG, MP3), decoded by the
+// model's one decoder (duet/audio_file.h) and played live in the window through FluidSynth's
+// audio driver.
 #pragma once
 
 #include <memory>
@@ -8,16 +9,6 @@
 
 namespace duet::viewer {
 
-struct DecodedAudioFile {
-    int rate = 0;                // frames per second
-    int channels = 0;
-    std::vector<float> samples;  // interleaved, full scale +-1; frames() * channels values
-    long long frames() const { return channels > 0 ? (long long)(samples.size()) / channels : 0; }
-};
-
-// Decodes the whole file. Throws duet::Error naming the file and what is wrong (cannot open,
-// no samples, too long, read error).
-DecodedAudioFile decode_audio_file(const std::string& path);
 
 // Live playback of an audio file, with MidiPlayer's interface in seconds. Without an audio
 // device (or when the file cannot be decoded) it stays silent and says why in status().

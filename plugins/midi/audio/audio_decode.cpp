@@ -1,65 +1,16 @@
-// audio_decode.cpp: libsndfile in, mono float out.
+// audio_decode.cpp: the beat tracker's input, mono, from the one decoder (duet/audio_file.h).
 #include "audio_decode.h"
 
-#include <duet/error.h>
-#include <duet/files.h>
-
-#include <sndfile.h>
-
-#include <memory>
+#include "duet/audio_file.h"
 
 namespace duet::audio {
-namespace {
-
-struct SndfileCloser {
-    void operator()(SNDFILE* file) const { sf_close(file); }
-};
-
-// Longer than any dance song; bounds memory for hostile or broken headers.
-constexpr double max_duration_s = 4 * 3600.0;
-
-} // namespace
 
 DecodedAudio decode_audio(const std::string& path) {
-    SF_INFO info{};
-    std::unique_ptr<SNDFILE, SndfileCloser> file(sf_open(path.c_str(), SFM_READ, &info));
-    if (!file)
-        throw Error(path + ": cannot decode audio: " + sf_strerror(nullptr) +
-                    " (expected WAV, FLAC, OGG or MP3)");
-    note_input(path);
-    if (info.channels < 1 || info.samplerate < 8000 || info.samplerate > 384000)
-        throw Error(path + ": " + std::to_string(info.channels) + " channels at " +
-                    std::to_string(info.samplerate) +
-                    " Hz (expected at least 1 channel at 8000-384000 Hz)");
-    if (info.frames <= 0)
-        throw Error(path + ": no audio samples (expected a non-empty song)");
-    if (double(info.frames) / info.samplerate > max_duration_s)
-        throw Error(path + ": " + std::to_string(info.frames) + " frames at " +
-                    std::to_string(info.samplerate) + " Hz is longer than 4 hours (expected a song)");
-
+    AudioFile file = read_audio_file(path, /*mono=*/true);
     DecodedAudio audio;
-    audio.sample_rate = info.samplerate;
-    audio.channels = info.channels;
-    audio.mono.reserve(size_t(info.frames));
-    // Read in blocks: the header's frame count is a hint (MP3, OGG), the stream is the truth.
-    const sf_count_t block_frames = 65536;
-    std::vector<float> block(size_t(block_frames) * size_t(info.channels));
-    for (;;) {
-        sf_count_t got = sf_readf_float(file.get(), block.data(), block_frames);
-        if (got <= 0) break;
-        for (sf_count_t i = 0; i < got; ++i) {
-            float sum = 0;
-            for (int c = 0; c < info.channels; ++c) sum += block[size_t(i) * size_t(info.channels) + size_t(c)];
-            audio.mono.push_back(sum / float(info.channels));
-        }
-        if (double(audio.mono.size()) / info.samplerate > max_duration_s)
-            throw Error(path + ": audio longer than 4 hours (expected a song)");
-    }
-    if (sf_error(file.get()) != SF_ERR_NO_ERROR)
-        throw Error(path + ": read error after " + std::to_string(audio.mono.size()) +
-                    " frames: " + sf_strerror(file.get()));
-    if (audio.mono.empty())
-        throw Error(path + ": no audio samples could be decoded (expected a non-empty song)");
+    audio.mono = std::move(file.samples);
+    audio.sample_rate = file.rate;
+    audio.channels = file.file_channels;
     return audio;
 }
 

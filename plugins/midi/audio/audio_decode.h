@@ -1,4 +1,5 @@
-// audio_decode.h: an audio file (WAV, FLAC, OGG, MP3 where libsndfile has it) as mono samples.
+// audio_decode.h: an audio file as the beat tracker reads it: mono samples (decoded by the
+// model's one decoder, duet/audio_file.h).
 #pragma once
 
 #include <string>
@@ -13,8 +14,7 @@ struct DecodedAudio {
     double duration() const { return sample_rate > 0 ? double(mono.size()) / sample_rate : 0.0; }
 };
 
-// Decodes the whole file with libsndfile. Throws duet::Error naming the path and the reason
-// (cannot open, unsupported format, no samples, absurd length, read error).
+// Decodes the whole file, its channels averaged (read_audio_file's errors).
 DecodedAudio decode_audio(const std::string& path);
 
 } // namespace duet::audio

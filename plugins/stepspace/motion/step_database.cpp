@@ -92,11 +92,13 @@ std::shared_ptr<const Motion> StepDatabase::motion(int clip) const {
 }
 
 std::vector<StepMatch> StepDatabase::query(const StepParams& target, Foot foot, int k,
-                                           const std::array<double, StepParams::size>& weights) const {
+                                           const std::array<double, StepParams::size>& weights,
+                                           const std::vector<char>* clips) const {
     std::vector<StepMatch> all;
     const auto t = target.array();
     for (size_t i = 0; i < steps_.size(); ++i) {
         if (steps_[i].foot != foot) continue;
+        if (clips && !(*clips)[size_t(steps_[i].clip)]) continue;
         const auto v = steps_[i].params.array();
         double d = 0;
         for (int x = 0; x < StepParams::size; ++x) {

@@ -47,9 +47,12 @@ public:
     std::shared_ptr<const Motion> motion(int clip) const;
 
     // The k steps of foot `foot` nearest to `target`; `weights` multiplies each normalized
-    // squared difference (all 1 by default). Ties go to the lower index (deterministic).
+    // squared difference (all 1 by default); with `clips`, only steps of the clips it marks
+    // (clips[c] != 0). Ties go to the lower index (deterministic). The one nearest-step search:
+    // synthesis chooses its candidates with it.
     std::vector<StepMatch> query(const StepParams& target, Foot foot, int k = 1,
-                                 const std::array<double, StepParams::size>& weights = unit_weights()) const;
+                                 const std::array<double, StepParams::size>& weights = unit_weights(),
+                                 const std::vector<char>* clips = nullptr) const;
     static std::array<double, StepParams::size> unit_weights();
 
     std::string serialize() const;

@@ -6,6 +6,7 @@
 
 #include "duet/error.h"
 #include "duet/random.h"
+#include "duet/text.h"
 
 #include <algorithm>
 #include <cctype>
@@ -17,17 +18,12 @@ namespace duet::stepspace {
 
 namespace {
 
-std::string lower(std::string s) {
-    for (char& c : s) c = char(std::tolower((unsigned char)c));
-    return s;
-}
-
 // Which clips a dancer may use.
 std::vector<char> allowed_clips(const StepDatabase& db, const std::string& role, std::string& used) {
     std::vector<char> lead(db.clips().size()), follow(db.clips().size());
     bool any_lead = false, any_follow = false;
     for (size_t c = 0; c < db.clips().size(); ++c) {
-        const std::string p = lower(db.clips()[c].path);
+        const std::string p = lower_case(db.clips()[c].path);
         lead[c] = p.find("leader") != std::string::npos;
         follow[c] = p.find("follower") != std::string::npos || p.find("partner") != std::string::npos;
         any_lead |= bool(lead[c]), any_follow |= bool(follow[c]);
@@ -94,28 +90,7 @@ private:
 
     // The k nearest allowed steps of a foot (ties to the lower index).
     std::vector<StepMatch> nearest(const StepParams& target, Foot foot) const {
-        std::vector<StepMatch> best;
-        const auto t = target.array();
-        const auto& spread = db_.spread();
-        const size_t k = size_t(std::max(1, o_.candidates));
-        for (size_t i = 0; i < db_.steps().size(); ++i) {
-            const Step& s = db_.steps()[i];
-            if (s.foot != foot || !allowed_[size_t(s.clip)]) continue;
-            const auto v = s.params.array();
-            double d = 0;
-            for (int x = 0; x < StepParams::size; ++x) {
-                double diff = v[size_t(x)] - t[size_t(x)];
-                if (StepParams::is_angle[size_t(x)]) diff = wrap_angle(diff);
-                diff /= spread[size_t(x)];
-                d += weights_[size_t(x)] * diff * diff;
-            }
-            if (best.size() == k && d >= best.back().distance) continue;
-            StepMatch m{int(i), d};
-            auto at = std::upper_bound(best.begin(), best.end(), m, [](const StepMatch& a, const StepMatch& b) { return a.distance < b.distance; });
-            best.insert(at, m);
-            if (best.size() > k) best.pop_back();
-        }
-        return best;
+        return db_.query(target, foot, std::max(1, o_.candidates), weights_, &allowed_);
     }
 
     // Sum over joints (the root excepted) of the squared angle between two poses.

@@ -2,6 +2,8 @@
 #include <doctest/doctest.h>
 
 #include "audio_file.h"
+
+#include "duet/audio_file.h"
 #include "test_support.h"
 
 #include "duet/error.h"
@@ -43,7 +45,7 @@ std::vector<float> stereo_tone(int frames) {
 
 bool error_names(const std::string& path, const std::string& expected_file) {
     try {
-        decode_audio_file(path);
+        read_audio_file(path);
     } catch (const Error& e) {
         MESSAGE(std::string(e.what()));
         return std::string(e.what()).find(expected_file) != std::string::npos;
@@ -58,7 +60,7 @@ TEST_CASE("decode_audio_file returns the rate, channels and every sample of a WA
     // 70000 frames: more than one of the decoder's read blocks.
     std::vector<float> tone = stereo_tone(70000);
     write_wav(dir + "/float.wav", 22050, 2, SF_FORMAT_FLOAT, tone);
-    DecodedAudioFile a = decode_audio_file(dir + "/float.wav");
+    AudioFile a = read_audio_file(dir + "/float.wav");
     CHECK(a.rate == 22050);
     CHECK(a.channels == 2);
     CHECK(a.frames() == 70000);
@@ -72,7 +74,7 @@ TEST_CASE("decode_audio_file returns the rate, channels and every sample of a WA
     std::vector<float> mono;
     for (int i = 0; i < 1000; ++i) mono.push_back(0.9f * float(std::sin(0.05 * i)));
     write_wav(dir + "/pcm16.wav", 8000, 1, SF_FORMAT_PCM_16, mono);
-    DecodedAudioFile b = decode_audio_file(dir + "/pcm16.wav");
+    AudioFile b = read_audio_file(dir + "/pcm16.wav");
     CHECK(b.rate == 8000);
     CHECK(b.channels == 1);
     REQUIRE(b.samples.size() == mono.size());
