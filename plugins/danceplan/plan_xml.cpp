@@ -6,6 +6,7 @@
 
 #include "duet/error.h"
 #include "moves.h"
+#include "plan_scan.h"
 #include "xml_util.h"
 
 namespace duet::danceplan {
@@ -97,7 +98,7 @@ private:
 
 } // namespace
 
-DancePlan load_plan(std::string_view bytes, const std::string& path) {
+DancePlan parse_plan(std::string_view bytes, const std::string& path) {
     XmlFile f(bytes, path, "DancePlan");
     const XMLElement& root = f.root();
     f.check_attributes(root, {"Moves", "BeatsPerSecond", "Seed", "Song", "StillBeats"});
@@ -128,6 +129,13 @@ DancePlan load_plan(std::string_view bytes, const std::string& path) {
         else reader.empty(e);
     });
     return plan;
+}
+
+DancePlan load_plan(std::string_view bytes, const std::string& path) {
+    // Our own files take the scanner's way, which reads them several times faster; every other
+    // file, and every file with a problem, takes tinyxml2's, whose messages name the problem.
+    if (auto plan = scan_plan(bytes, path)) return std::move(*plan);
+    return parse_plan(bytes, path);
 }
 
 // ---- writing --------------------------------------------------------------------------------

@@ -24,7 +24,10 @@ namespace duet::danceplan {
 
 // Reads a plan from its bytes; `path` names it in messages. Hand-written plans need not follow
 // any rules; only the format is checked (DanceBeat increasing, Foot 0..2, numbers, ...).
+// Files in save_plan's layout are read by scan_plan (plan_scan.h), the rest by parse_plan.
 DancePlan load_plan(std::string_view bytes, const std::string& path);
+// The tinyxml2 reader alone: any layout, and the messages of tests/fixtures/bad/xml.
+DancePlan parse_plan(std::string_view bytes, const std::string& path);
 
 // The file's bytes. load_plan(save_plan(p)) == p for every plan.
 std::string save_plan(const DancePlan& plan);
