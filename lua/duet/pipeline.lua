@@ -143,14 +143,22 @@ function M.run(opts, log)
   end)
   -- The chart draws the footplans' footprints: stepspace's conversion is the authoritative one
   -- (the viewer's own, for a plan alone, knows nothing of drift correction).
+  -- A long plan's PNG chart comes in pages (danceplan.png, danceplan-2.png ...) with an overview
+  -- of the whole song beside each chart (plugins/viewer/chart.h); r.chart_pages lists the PNGs.
+  local svg_files, png_files
   stage(log, "danceplan.xml, chart", function()
     r.plan:save(path "danceplan.xml")
-    require("viewer").chart(r.plan, path "danceplan.svg", { r.fl, r.fp })
-    require("viewer").chart(r.plan, path "danceplan.png", { r.fl, r.fp })
+    local chart = { footplans = { r.fl, r.fp }, song = r.song }
+    svg_files = select(2, require("viewer").chart(r.plan, path "danceplan.svg", chart))
+    png_files = select(2, require("viewer").chart(r.plan, path "danceplan.png", chart))
   end)
   r.files[#r.files + 1] = path "danceplan.xml"
-  r.files[#r.files + 1] = path "danceplan.svg"
-  r.files[#r.files + 1] = path "danceplan.png"
+  for _, f in ipairs(svg_files) do r.files[#r.files + 1] = f end
+  r.chart_pages = {}
+  for _, f in ipairs(png_files) do
+    r.files[#r.files + 1] = f
+    if not f:match("%-overview%.png$") then r.chart_pages[#r.chart_pages + 1] = f end
+  end
   r.fl:save(path "leader.footplan.csv")
   r.fp:save(path "partner.footplan.csv")
   r.files[#r.files + 1] = path "leader.footplan.csv"

@@ -126,6 +126,16 @@ function M.markdown(r)
     w("obtained from mocap.cs.cmu.edu. The database was created with funding from NSF EIA-0196217.")
     w()
   end
+  if r.chart_pages and #r.chart_pages > 1 then
+    -- A long plan's chart: its pages and the overview, linked (a one-page chart is in the list below).
+    local links = {}
+    for i, f in ipairs(r.chart_pages) do links[#links + 1] = ("[%d](%s)"):format(i, f:match("[^/]+$") or f) end
+    w("## Chart")
+    w()
+    w(("The danceplan chart in %d pages: %s; the whole song at a glance: [overview](danceplan-overview.svg) ([PNG](danceplan-overview.png)).")
+      :format(#r.chart_pages, table.concat(links, ", ")))
+    w()
+  end
   w("## Files")
   w()
   for _, f in ipairs(r.files) do

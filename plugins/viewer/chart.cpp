@@ -1,6 +1,8 @@
 // chart.cpp: laying out the chart's panels.
 #include "chart.h"
 
+#include "chart_overview.h"
+
 #include "duet/error.h"
 #include "duet/files.h"
 
@@ -77,96 +79,190 @@ std::vector<glm::vec2> foot_outline(const Footprint& p) {
 
 } // namespace
 
-Drawing chart_drawing(const DancePlan& plan, const Footprints& prints, const ChartOptions& o) {
-    std::vector<Group> groups = group_beats(plan, prints);
-    // One scale for every panel, so step sizes compare across the chart.
+namespace {
+
+constexpr int kHeader = 64, kTitleH = 30;
+
+// Where every panel goes, with one scale for all of them (so step sizes compare across pages).
+struct Layout {
+    std::vector<Group> groups;
     double extent = 180;  // cm shown across a panel at least
-    for (const Group& g : groups) {
+    double scale = 1;
+    int columns = 1, rows = 1, width = 600;
+};
+
+Layout layout(const DancePlan& plan, const Footprints& prints, const ChartOptions& o) {
+    Layout l;
+    l.groups = group_beats(plan, prints);
+    for (const Group& g : l.groups) {
         double x0 = 1e9, x1 = -1e9, z0 = 1e9, z1 = -1e9;
         auto grow = [&](const Footprint& p) { x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), z0 = std::min(z0, p.z), z1 = std::max(z1, p.z); };
         for (const auto& p : g.stance) grow(p);
         for (const auto* p : g.steps) grow(*p);
-        extent = std::max({extent, x1 - x0 + 50, z1 - z0 + 50});
+        l.extent = std::max({l.extent, x1 - x0 + 50, z1 - z0 + 50});
     }
-    const int header = 64, title_h = 30;
-    int columns = std::max(1, std::min(o.columns, int(groups.size())));
-    int rows = int((groups.size() + size_t(columns) - 1) / size_t(columns));
-    Drawing d;
-    d.width = std::max(columns * o.panel, 600);  // room for the title and the legend
-    d.height = title_h + std::max(1, rows) * (o.panel + header);
-    double scale = (o.panel - 20) / extent;
+    l.columns = std::max(1, std::min(o.columns, int(l.groups.size())));
+    l.rows = int((l.groups.size() + size_t(l.columns) - 1) / size_t(l.columns));
+    l.width = std::max(l.columns * o.panel, 600);  // room for the title and the legend
+    l.scale = (o.panel - 20) / l.extent;
+    return l;
+}
 
+// Panel rows a PNG page holds within the pixel budget (at least one).
+int rows_per_page(const Layout& l, const ChartOptions& o) {
+    long long fit = (o.page_pixels / std::max(1, l.width) - kTitleH) / (o.panel + kHeader);
+    return int(std::clamp(fit, 1LL, 1LL << 20));
+}
+
+void title(Drawing& d, const DancePlan& plan, const Footprints& prints, const std::string& page) {
     int steps = int(prints.steps.size());
-    char title[200];
-    std::snprintf(title, sizeof title, "danceplan: %d moves, %d beats, %d steps, %.0f bpm", plan.moves, plan.song_beats(), steps,
+    char t[200];
+    std::snprintf(t, sizeof t, "danceplan: %d moves, %d beats, %d steps, %.0f bpm", plan.moves, plan.song_beats(), steps,
                   plan.beats_per_second * 60);
-    d.text({10, 20}, title, kInk, 13, false, "title");
+    d.text({10, 20}, t + page, kInk, 13, false, "title");
     float lx = float(d.width) - 170;
     d.polygon({{lx, 9}, {lx + 12, 9}, {lx + 12, 21}, {lx, 21}}, kLeader);
     d.text({lx + 16, 20}, "leader", kInk);
     d.polygon({{lx + 80, 9}, {lx + 92, 9}, {lx + 92, 21}, {lx + 80, 21}}, kPartner);
     d.text({lx + 96, 20}, "partner", kInk);
+}
 
-    for (size_t gi = 0; gi < groups.size(); ++gi) {
-        const Group& g = groups[gi];
-        float px = float(int(gi) % columns * o.panel), py = float(title_h + int(gi) / columns * (o.panel + header));
-        // Centre on what the panel shows.
-        double cx = 0, cz = 0;
-        int n = 0;
-        for (const auto& p : g.stance) cx += p.x, cz += p.z, ++n;
-        for (const auto* p : g.steps) cx += p->x, cz += p->z, ++n;
-        cx /= std::max(1, n);
-        cz /= std::max(1, n);
-        auto map = [&](glm::vec2 w) {
-            return glm::vec2(px + o.panel * 0.5f + float((w.x - cx) * scale), py + header + o.panel * 0.5f + float((w.y - cz) * scale));
-        };
-        d.polygon({{px + 2, py + 2}, {px + o.panel - 2, py + 2}, {px + o.panel - 2, py + header + o.panel - 2}, {px + 2, py + header + o.panel - 2}},
-                  {248, 248, 250, 255}, {200, 200, 210, 255}, 1, "panel");
-        char head[64];
-        std::snprintf(head, sizeof head, g.first == g.last ? "beat %d" : "beats %d-%d", g.first, g.last);
-        d.text({px + 10, py + 18}, head, kInk, 13, false, "beats");
-        d.text({px + 10, py + 36}, "L " + (g.leader.empty() ? std::string("-") : g.leader), of(Dancer::Leader), 13, false, "move");
-        d.text({px + 10, py + 54}, "P " + (g.partner.empty() ? std::string("-") : g.partner), of(Dancer::Partner), 13, false, "move");
-        // A 50 cm grid.
-        for (int k = -6; k <= 6; ++k) {
-            double gx = std::round(cx / 50) * 50 + k * 50, gz = std::round(cz / 50) * 50 + k * 50;
-            glm::vec2 a = map({float(gx), float(cz - extent)}), b = map({float(gx), float(cz + extent)});
-            glm::vec2 c2 = map({float(cx - extent), float(gz)}), e = map({float(cx + extent), float(gz)});
-            float top = py + header + 4, bottom = py + header + o.panel - 4, left = px + 4, right = px + o.panel - 4;
-            if (a.x > left && a.x < right) d.line({a.x, top}, {a.x, bottom}, {225, 225, 232, 255});
-            if (c2.y > top && c2.y < bottom) d.line({left, c2.y}, {right, c2.y}, {225, 225, 232, 255});
-            (void)b, (void)e;
-        }
-        for (const Footprint& p : g.stance) {
-            std::vector<glm::vec2> pts;
-            for (auto w : foot_outline(p)) pts.push_back(map(w));
-            d.polygon(pts, {0, 0, 0, 0}, of(p.dancer, 140), 1.2f, "stance");
-        }
-        for (const Footprint* p : g.steps) {
-            std::vector<glm::vec2> pts;
-            for (auto w : foot_outline(*p)) pts.push_back(map(w));
-            char attr[96];
-            std::snprintf(attr, sizeof attr, "data-beat=\"%d\" data-dancer=\"%s\" data-foot=\"%s\"", p->beat, dancer_name(p->dancer),
-                          foot_name(p->foot));
-            d.polygon(pts, of(p->dancer, 150), of(p->dancer), 1, "step", attr);
-        }
-        // Numbers after all prints, so none is hidden under a later footprint.
-        for (const Footprint* p : g.steps) {
-            glm::vec2 c = map({float(p->x), float(p->z)});
-            d.text({c.x, c.y + 4}, std::to_string(p->beat), kInk, 13, true, "beat");
-        }
-        if (g.steps.empty()) d.text({px + o.panel * 0.5f, py + header + o.panel * 0.5f}, "no steps", kFaint, 13, true);
+void panel(Drawing& d, const Group& g, float px, float py, const Layout& l, const ChartOptions& o) {
+    const double extent = l.extent, scale = l.scale;
+    // Centre on what the panel shows.
+    double cx = 0, cz = 0;
+    int n = 0;
+    for (const auto& p : g.stance) cx += p.x, cz += p.z, ++n;
+    for (const auto* p : g.steps) cx += p->x, cz += p->z, ++n;
+    cx /= std::max(1, n);
+    cz /= std::max(1, n);
+    auto map = [&](glm::vec2 w) {
+        return glm::vec2(px + o.panel * 0.5f + float((w.x - cx) * scale), py + kHeader + o.panel * 0.5f + float((w.y - cz) * scale));
+    };
+    d.polygon({{px + 2, py + 2}, {px + o.panel - 2, py + 2}, {px + o.panel - 2, py + kHeader + o.panel - 2}, {px + 2, py + kHeader + o.panel - 2}},
+              {248, 248, 250, 255}, {200, 200, 210, 255}, 1, "panel");
+    char head[64];
+    std::snprintf(head, sizeof head, g.first == g.last ? "beat %d" : "beats %d-%d", g.first, g.last);
+    d.text({px + 10, py + 18}, head, kInk, 13, false, "beats");
+    d.text({px + 10, py + 36}, "L " + (g.leader.empty() ? std::string("-") : g.leader), of(Dancer::Leader), 13, false, "move");
+    d.text({px + 10, py + 54}, "P " + (g.partner.empty() ? std::string("-") : g.partner), of(Dancer::Partner), 13, false, "move");
+    // A 50 cm grid.
+    for (int k = -6; k <= 6; ++k) {
+        double gx = std::round(cx / 50) * 50 + k * 50, gz = std::round(cz / 50) * 50 + k * 50;
+        glm::vec2 a = map({float(gx), float(cz - extent)});
+        glm::vec2 c2 = map({float(cx - extent), float(gz)});
+        float top = py + kHeader + 4, bottom = py + kHeader + o.panel - 4, left = px + 4, right = px + o.panel - 4;
+        if (a.x > left && a.x < right) d.line({a.x, top}, {a.x, bottom}, {225, 225, 232, 255});
+        if (c2.y > top && c2.y < bottom) d.line({left, c2.y}, {right, c2.y}, {225, 225, 232, 255});
+    }
+    for (const Footprint& p : g.stance) {
+        std::vector<glm::vec2> pts;
+        for (auto w : foot_outline(p)) pts.push_back(map(w));
+        d.polygon(pts, {0, 0, 0, 0}, of(p.dancer, 140), 1.2f, "stance");
+    }
+    for (const Footprint* p : g.steps) {
+        std::vector<glm::vec2> pts;
+        for (auto w : foot_outline(*p)) pts.push_back(map(w));
+        char attr[96];
+        std::snprintf(attr, sizeof attr, "data-beat=\"%d\" data-dancer=\"%s\" data-foot=\"%s\"", p->beat, dancer_name(p->dancer),
+                      foot_name(p->foot));
+        d.polygon(pts, of(p->dancer, 150), of(p->dancer), 1, "step", attr);
+    }
+    // Numbers after all prints, so none is hidden under a later footprint.
+    for (const Footprint* p : g.steps) {
+        glm::vec2 c = map({float(p->x), float(p->z)});
+        d.text({c.x, c.y + 4}, std::to_string(p->beat), kInk, 13, true, "beat");
+    }
+    if (g.steps.empty()) d.text({px + o.panel * 0.5f, py + kHeader + o.panel * 0.5f}, "no steps", kFaint, 13, true);
+}
+
+// Panels [first, first + count) under the title; `page` is appended to the title.
+Drawing page(const DancePlan& plan, const Footprints& prints, const Layout& l, const ChartOptions& o, size_t first, size_t count,
+             const std::string& page_note) {
+    int rows = int((count + size_t(l.columns) - 1) / size_t(l.columns));
+    Drawing d;
+    d.width = l.width;
+    d.height = kTitleH + std::max(1, rows) * (o.panel + kHeader);
+    title(d, plan, prints, page_note);
+    for (size_t k = 0; k < count; ++k) {
+        float px = float(int(k) % l.columns * o.panel), py = float(kTitleH + int(k) / l.columns * (o.panel + kHeader));
+        panel(d, l.groups[first + k], px, py, l, o);
     }
     return d;
 }
 
-void write_chart(const DancePlan& plan, const Footprints& prints, const std::string& path, const ChartOptions& o) {
+std::string lower_extension(const std::string& path) {
     auto dot = path.rfind('.');
-    std::string ext = dot == std::string::npos ? "" : path.substr(dot);
+    auto slash = path.rfind('/');
+    std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot);
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+} // namespace
+
+Drawing chart_drawing(const DancePlan& plan, const Footprints& prints, const ChartOptions& o) {
+    Layout l = layout(plan, prints, o);
+    return page(plan, prints, l, o, 0, l.groups.size(), "");
+}
+
+namespace {
+
+size_t page_count(const Layout& l, const ChartOptions& o) {
+    size_t per_page = size_t(rows_per_page(l, o));
+    return std::max<size_t>(1, (size_t(l.rows) + per_page - 1) / per_page);
+}
+
+// Page `i` (0-based) of `n`; a chart of one page is chart_drawing itself.
+Drawing page_of(const DancePlan& plan, const Footprints& prints, const Layout& l, const ChartOptions& o, size_t i, size_t n) {
+    if (n == 1) return page(plan, prints, l, o, 0, l.groups.size(), "");
+    size_t per_page = size_t(rows_per_page(l, o)) * size_t(l.columns), first = i * per_page;
+    std::string note = ", page " + std::to_string(i + 1) + " of " + std::to_string(n);
+    return page(plan, prints, l, o, first, std::min(per_page, l.groups.size() - first), note);
+}
+
+} // namespace
+
+std::vector<Drawing> chart_pages(const DancePlan& plan, const Footprints& prints, const ChartOptions& o) {
+    Layout l = layout(plan, prints, o);
+    size_t n = page_count(l, o);
+    std::vector<Drawing> pages;
+    for (size_t i = 0; i < n; ++i) pages.push_back(page_of(plan, prints, l, o, i, n));
+    return pages;
+}
+
+std::string chart_page_path(const std::string& path, int page, const std::string& tag) {
+    std::string ext = lower_extension(path);
+    std::string stem = path.substr(0, path.size() - ext.size());
+    if (!tag.empty()) return stem + "-" + tag + path.substr(stem.size());
+    return page <= 1 ? path : stem + "-" + std::to_string(page) + path.substr(stem.size());
+}
+
+std::vector<std::string> write_chart(const DancePlan& plan, const Footprints& prints, const std::string& path, const ChartOptions& o) {
+    std::string ext = lower_extension(path);
     if (ext != ".svg" && ext != ".png") throw Error(path + ": unknown chart type '" + ext + "' (expected one of: .svg, .png)");
-    Drawing d = chart_drawing(plan, prints, o);
-    write_file_atomic(path, ext == ".svg" ? to_svg(d) : encode_png(to_image(d), 9));
+    Layout l = layout(plan, prints, o);
+    size_t n = page_count(l, o);
+    std::vector<std::string> written;
+    if (ext == ".svg") {
+        // One file however long: an SVG costs its shapes, not its area.
+        write_file_atomic(path, to_svg(page(plan, prints, l, o, 0, l.groups.size(), "")));
+        written.push_back(path);
+    } else {
+        // A page at a time, so memory stays at one page's pixels however long the plan.
+        for (size_t i = 0; i < n; ++i) {
+            std::string p = chart_page_path(path, int(i + 1));
+            write_file_atomic(p, encode_png(to_image(page_of(plan, prints, l, o, i, n)), 9));
+            written.push_back(p);
+        }
+    }
+    if (n > 1) {
+        std::string p = chart_page_path(path, 0, "overview");
+        Drawing d = overview_drawing(plan, o.sections);
+        write_file_atomic(p, ext == ".svg" ? to_svg(d) : encode_png(to_image(d), 9));
+        written.push_back(p);
+    }
+    return written;
 }
 
 } // namespace duet::viewer

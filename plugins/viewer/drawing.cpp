@@ -111,10 +111,15 @@ namespace {
 
 constexpr int kSS = 3;  // supersampling per axis
 
+// One horizontal band of the supersampled picture: sample rows y0 .. y0 + h - 1 of a picture
+// `full_h` samples tall. Drawing into bands one after another gives the same samples as drawing
+// into one canvas the picture's size (every sample is computed from the shapes alone, in their
+// order), with memory bounded by the band: a whole chart page at 3x3 floats would be over 1 GB.
 struct Canvas {
-    int w, h;
+    int w, h, y0, full_h;
     std::vector<float> rgb;  // premultiplied over an opaque background
-    Canvas(int w_, int h_, Rgba bg) : w(w_), h(h_), rgb(size_t(w_) * size_t(h_) * 3) {
+    Canvas(int w_, int h_, int y0_, int full_h_) : w(w_), h(h_), y0(y0_), full_h(full_h_), rgb(size_t(w_) * size_t(h_) * 3) {}
+    void clear(Rgba bg) {
         for (size_t i = 0; i < size_t(w) * size_t(h); ++i) {
             rgb[i * 3] = bg.r;
             rgb[i * 3 + 1] = bg.g;
@@ -122,9 +127,9 @@ struct Canvas {
         }
     }
     void blend(int x, int y, Rgba c, float cover) {
-        if (x < 0 || y < 0 || x >= w || y >= h) return;
+        if (x < 0 || y < y0 || x >= w || y >= y0 + h) return;
         float a = c.a / 255.0f * cover;
-        float* p = &rgb[(size_t(y) * size_t(w) + size_t(x)) * 3];
+        float* p = &rgb[(size_t(y - y0) * size_t(w) + size_t(x)) * 3];
         p[0] += (c.r - p[0]) * a;
         p[1] += (c.g - p[1]) * a;
         p[2] += (c.b - p[2]) * a;
@@ -136,7 +141,8 @@ void fill_polygon(Canvas& cv, const std::vector<glm::vec2>& pts, Rgba c) {
     if (pts.size() < 3 || c.a == 0) return;
     float ymin = pts[0].y, ymax = pts[0].y;
     for (const auto& p : pts) ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
-    int y0 = std::max(0, int(std::floor(ymin))), y1 = std::min(cv.h - 1, int(std::ceil(ymax)));
+    int y0 = std::max(0, int(std::floor(ymin))), y1 = std::min(cv.full_h - 1, int(std::ceil(ymax)));
+    y0 = std::max(y0, cv.y0), y1 = std::min(y1, cv.y0 + cv.h - 1);
     std::vector<float> xs;
     for (int y = y0; y <= y1; ++y) {
         float sy = y + 0.5f;
@@ -186,34 +192,59 @@ void draw_text(Canvas& cv, const Shape& s) {
 
 } // namespace
 
-Image to_image(const Drawing& d) {
-    Canvas cv(d.width * kSS, d.height * kSS, d.background);
-    for (const Shape& s : d.shapes) {
-        std::vector<glm::vec2> pts;
-        for (const auto& p : s.points) pts.push_back(p * float(kSS));
-        if (s.kind == Shape::Polygon) {
-            fill_polygon(cv, pts, s.fill);
-            if (s.stroke.a)
-                for (size_t i = 0; i < pts.size(); ++i) stroke_segment(cv, pts[i], pts[(i + 1) % pts.size()], s.width * kSS, s.stroke);
-        } else if (s.kind == Shape::Polyline) {
-            for (size_t i = 0; i + 1 < pts.size(); ++i) stroke_segment(cv, pts[i], pts[i + 1], s.width * kSS, s.stroke);
-        } else {
-            draw_text(cv, s);
-        }
+namespace {
+
+// The sample rows a shape can touch, from its points, its stroke and, for text, the font's line.
+void sample_rows(const Shape& s, float& lo, float& hi) {
+    lo = 1e30f, hi = -1e30f;
+    for (const auto& p : s.points) lo = std::min(lo, p.y * kSS), hi = std::max(hi, p.y * kSS);
+    float margin = s.width * kSS + 2;
+    if (s.kind == Shape::Text) margin = 4 * Font::builtin().line_height * std::max(1.0f, std::round(s.size / 13.0f)) * kSS;
+    lo -= margin, hi += margin;
+}
+
+void draw_shape(Canvas& cv, const Shape& s) {
+    std::vector<glm::vec2> pts;
+    for (const auto& p : s.points) pts.push_back(p * float(kSS));
+    if (s.kind == Shape::Polygon) {
+        fill_polygon(cv, pts, s.fill);
+        if (s.stroke.a)
+            for (size_t i = 0; i < pts.size(); ++i) stroke_segment(cv, pts[i], pts[(i + 1) % pts.size()], s.width * kSS, s.stroke);
+    } else if (s.kind == Shape::Polyline) {
+        for (size_t i = 0; i + 1 < pts.size(); ++i) stroke_segment(cv, pts[i], pts[i + 1], s.width * kSS, s.stroke);
+    } else {
+        draw_text(cv, s);
     }
+}
+
+} // namespace
+
+Image to_image(const Drawing& d, int band_rows) {
+    std::vector<std::pair<float, float>> rows(d.shapes.size());
+    for (size_t i = 0; i < d.shapes.size(); ++i) sample_rows(d.shapes[i], rows[i].first, rows[i].second);
     Image img(d.width, d.height);
-    for (int y = 0; y < d.height; ++y)
-        for (int x = 0; x < d.width; ++x) {
-            float sum[3] = {0, 0, 0};
-            for (int sy = 0; sy < kSS; ++sy)
-                for (int sx = 0; sx < kSS; ++sx) {
-                    const float* p = &cv.rgb[(size_t(y * kSS + sy) * size_t(cv.w) + size_t(x * kSS + sx)) * 3];
-                    for (int k = 0; k < 3; ++k) sum[k] += p[k];
-                }
-            uint8_t* o = img.at(x, y);
-            for (int k = 0; k < 3; ++k) o[k] = uint8_t(std::clamp(std::lround(sum[k] / (kSS * kSS)), 0L, 255L));
-            o[3] = 255;
-        }
+    band_rows = std::max(1, band_rows);
+    Canvas cv(d.width * kSS, std::min(band_rows, std::max(1, d.height)) * kSS, 0, d.height * kSS);
+    for (int top = 0; top < d.height; top += band_rows) {
+        int n = std::min(band_rows, d.height - top);
+        cv.y0 = top * kSS;
+        cv.h = n * kSS;
+        cv.clear(d.background);
+        for (size_t i = 0; i < d.shapes.size(); ++i)
+            if (rows[i].second >= float(cv.y0) && rows[i].first < float(cv.y0 + cv.h)) draw_shape(cv, d.shapes[i]);
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < d.width; ++x) {
+                float sum[3] = {0, 0, 0};
+                for (int sy = 0; sy < kSS; ++sy)
+                    for (int sx = 0; sx < kSS; ++sx) {
+                        const float* p = &cv.rgb[(size_t(y * kSS + sy) * size_t(cv.w) + size_t(x * kSS + sx)) * 3];
+                        for (int k = 0; k < 3; ++k) sum[k] += p[k];
+                    }
+                uint8_t* o = img.at(x, top + y);
+                for (int k = 0; k < 3; ++k) o[k] = uint8_t(std::clamp(std::lround(sum[k] / (kSS * kSS)), 0L, 255L));
+                o[3] = 255;
+            }
+    }
     return img;
 }
 

@@ -40,7 +40,9 @@ struct Drawing {
 };
 
 std::string to_svg(const Drawing& d);
-// Rasterized with 3x3 supersampling per pixel; text with the built-in pixel font.
-Image to_image(const Drawing& d);
+// Rasterized with 3x3 supersampling per pixel; text with the built-in pixel font. Drawn
+// `band_rows` pixel rows at a time: the same pixels for any band, and about 108 bytes of
+// working memory per pixel of a band (the default, 96 rows of 1500 px: 16 MB).
+Image to_image(const Drawing& d, int band_rows = 96);
 
 } // namespace duet::viewer

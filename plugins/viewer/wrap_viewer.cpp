@@ -161,7 +161,8 @@ int l_snapshot(lua_State* L) {
     });
 }
 
-// viewer.chart(plan, path [, {leader_fp, partner_fp} | {footplans = {...}, columns = n, panel = px}])
+// viewer.chart(plan, path [, {leader_fp, partner_fp} | {footplans = {...}, columns = n, panel = px, song = s}])
+//   -> number of footprints, {files written} (a long plan's PNG pages and overview: chart.h)
 int l_chart(lua_State* L) {
     return lua::guard(L, [&] {
         auto plan = lua::check_object<DancePlan>(L, 1, kPlan);
@@ -179,8 +180,9 @@ int l_chart(lua_State* L) {
             lua_replace(L, 3);
         }
         if (!lua_isnoneornil(L, 3)) {
-            lua::Options o(L, 3, "viewer.chart", {"footplans", "columns", "panel"});
+            lua::Options o(L, 3, "viewer.chart", {"footplans", "columns", "panel", "song"});
             have = footplans_field(L, o, fp);
+            if (auto song = object_field<Song>(L, o, "song", kSong)) co.sections = song->sections;
             co.columns = int(o.integer("columns", co.columns));
             co.panel = int(o.integer("panel", co.panel));
             if (co.columns < 1 || co.columns > 50) o.fail("columns", "integer 1..50");
@@ -188,9 +190,14 @@ int l_chart(lua_State* L) {
         }
         c.finish(have ? &fp : nullptr);
         check_output_path(path);
-        write_chart(*plan, c.prints, path, co);
+        std::vector<std::string> files = write_chart(*plan, c.prints, path, co);
         lua_pushinteger(L, lua_Integer(c.prints.steps.size()));
-        return 1;
+        lua_createtable(L, int(files.size()), 0);
+        for (size_t i = 0; i < files.size(); ++i) {
+            lua_pushstring(L, files[i].c_str());
+            lua_rawseti(L, -2, lua_Integer(i + 1));
+        }
+        return 2;
     });
 }
 

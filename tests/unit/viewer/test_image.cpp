@@ -77,6 +77,60 @@ TEST_CASE("the chart's PNG shows both dancers' colours, and the file is written 
     CHECK(read_file(dir + "/plan2.png") == a);
 }
 
+TEST_CASE("drawing in bands gives the pixels of drawing all at once") {
+    DancePlan plan = plans::mambo_plan(4);
+    Drawing d = chart_drawing(plan, footprints_from_plan(plan));
+    Image whole = to_image(d, d.height);
+    for (int band : {1, 7, 96}) {
+        INFO("band of " << band << " rows");
+        CHECK(to_image(d, band).rgba == whole.rgba);
+    }
+}
+
+TEST_CASE("a long chart comes in PNG pages of bounded size, with an overview; the SVG stays one file") {
+    DancePlan plan = plans::mambo_plan(40);  // 40 panels: 7 rows of 6
+    Footprints prints = footprints_from_plan(plan);
+    std::string dir = duet::test::temp_dir("viewer-chart-pages");
+    ChartOptions o;
+    o.page_pixels = 1500LL * (30 + 3 * 314);  // three rows of panels a page
+    o.sections = {Section{"Intro", 0, 0}, Section{"Montuno", 40, 120}};
+    auto png = write_chart(plan, prints, dir + "/plan.png", o);
+    REQUIRE(png.size() == 4);  // 7 rows: pages of 3, 3 and 1, and the overview
+    CHECK(png[0] == dir + "/plan.png");
+    CHECK(png[1] == dir + "/plan-2.png");
+    CHECK(png[2] == dir + "/plan-3.png");
+    CHECK(png[3] == dir + "/plan-overview.png");
+    for (int i = 0; i < 3; ++i) {
+        Image page = decode_png(read_file(png[i]), png[i]);
+        CHECK(page.width == 1500);
+        CHECK(page.height <= 30 + 3 * 314);
+    }
+    auto svg = write_chart(plan, prints, dir + "/plan.svg", o);
+    REQUIRE(svg.size() == 2);
+    CHECK(read_file(svg[0]) == to_svg(chart_drawing(plan, prints, o)));
+    std::string overview = read_file(svg[1]);
+    CHECK(svg[1] == dir + "/plan-overview.svg");
+    CHECK(count(overview, "class=\"leader\"") == 40);  // one block a leader move
+    CHECK(overview.find(">Montuno<") != std::string::npos);
+    // The panels of all pages are the chart's panels.
+    int panels = 0;
+    for (const Drawing& page : chart_pages(plan, prints, o)) panels += count(to_svg(page), "class=\"panel\"");
+    CHECK(panels == 40);
+}
+
+TEST_CASE("a chart that fits one page is the one file it always was") {
+    DancePlan plan = plans::mambo_plan(5);
+    Footprints prints = footprints_from_plan(plan);
+    std::string dir = duet::test::temp_dir("viewer-chart-one");
+    auto files = write_chart(plan, prints, dir + "/plan.png");
+    REQUIRE(files.size() == 1);
+    CHECK(read_file(files[0]) == encode_png(to_image(chart_drawing(plan, prints)), 9));
+    CHECK(!std::filesystem::exists(dir + "/plan-2.png"));
+    CHECK(!std::filesystem::exists(dir + "/plan-overview.png"));
+    CHECK(chart_page_path("out/danceplan.png", 3) == "out/danceplan-3.png");
+    CHECK(chart_page_path("out/danceplan.svg", 0, "overview") == "out/danceplan-overview.svg");
+}
+
 TEST_CASE("ffmpeg gets raw RGBA on stdin, the audio trimmed to the video, and bit-exact flags") {
     EncoderOptions o;
     o.path = "out/.duet.mp4.partial";
