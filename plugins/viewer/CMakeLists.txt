@@ -15,7 +15,7 @@ if(NOT TARGET PkgConfig::SNDFILE)
 endif()
 
 add_library(duet_viewer_core STATIC
-  audio.cpp audio_file.cpp camera.cpp chart.cpp chart_overview.cpp context.cpp couple.cpp encoder.cpp font.cpp footprints.cpp
+  audio.cpp audio_file.cpp camera.cpp chart.cpp chart_overview.cpp context.cpp couple.cpp encoder.cpp frame_sink.cpp font.cpp footprints.cpp
   image.cpp mannequin.cpp drawing.cpp render.cpp renderer.cpp scene.cpp window.cpp panel.cpp fluidsynth_loader.cpp)
 target_link_libraries(duet_viewer_core PUBLIC libduet PkgConfig::VIEWER_DEPS PkgConfig::IMGUI PkgConfig::SNDFILE)
 target_link_libraries(duet_viewer_core PUBLIC ${CMAKE_DL_LIBS})

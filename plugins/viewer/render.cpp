@@ -4,6 +4,7 @@
 #include "audio.h"
 #include "context.h"
 #include "encoder.h"
+#include "frame_sink.h"
 #include "renderer.h"
 
 #include "duet/error.h"
@@ -83,10 +84,13 @@ struct Headless {
         renderer = std::make_unique<Renderer>();
         target = std::make_unique<Offscreen>(o.width, o.height, o.samples);
     }
-    void draw(const Couple& c, double t, const RenderOptions& o, Image& out) {
+    void draw(const Couple& c, double t, const RenderOptions& o) {
         Scene s = build_scene(c, t, o.scene);
         target->bind();
         renderer->draw(s, camera_for(o, s), o.width, o.height, o.hud);
+    }
+    void draw(const Couple& c, double t, const RenderOptions& o, Image& out) {
+        draw(c, t, o);
         target->read(out);
     }
 };
@@ -131,28 +135,35 @@ RenderResult render(const Couple& c, const RenderOptions& o) {
         encoder = std::make_unique<Encoder>(e);
     }
 
-    Image frame;
+    // Three things overlap: drawing frame i, the read-back of frame i - 1 (a pixel buffer, while
+    // frame i is drawn) and the writing of frame i - 2 and older (the sink's thread, ffmpeg).
+    FrameSink sink(encoder.get(), o.frames);
     auto last_report = start;
-    for (int i = 0; i < n; ++i) {
-        double t = o.from + i / o.fps;
-        h.draw(c, t, o, frame);
-        if (encoder) encoder->write(frame);
-        if (!o.frames.empty()) {
-            char name[32];
-            std::snprintf(name, sizeof name, "frame_%06d.png", i + 1);
-            write_file_atomic((fs::path(o.frames) / name).string(), encode_png(frame, 1));
-        }
+    auto report = [&](int done) {
         auto now = std::chrono::steady_clock::now();
-        if (o.progress && (now - last_report > std::chrono::seconds(2) || i + 1 == n)) {
-            last_report = now;
-            double el = std::chrono::duration<double>(now - start).count();
-            double rate = (i + 1) / std::max(1e-9, el);
-            char line[160];
-            std::snprintf(line, sizeof line, "viewer: frame %d/%d (%.0f%%), %.1f frames/s, %.0f s, about %.0f s left",
-                          i + 1, n, 100.0 * (i + 1) / n, rate, el, (n - i - 1) / std::max(1e-9, rate));
-            o.progress(line);
-        }
+        if (!o.progress || (now - last_report <= std::chrono::seconds(2) && done != n)) return;
+        last_report = now;
+        double el = std::chrono::duration<double>(now - start).count();
+        double rate = done / std::max(1e-9, el);
+        char line[160];
+        std::snprintf(line, sizeof line, "viewer: frame %d/%d (%.0f%%), %.1f frames/s, %.0f s, about %.0f s left",
+                      done, n, 100.0 * done / n, rate, el, (n - done) / std::max(1e-9, rate));
+        o.progress(line);
+    };
+    auto hand_over = [&](int i) {  // frame i (0-based) from its pixel buffer to the sink
+        Image frame = sink.free();
+        h.target->finish_read(i, frame);
+        sink.push(std::move(frame), i + 1);
+    };
+    for (int i = 0; i < n; ++i) {
+        h.draw(c, o.from + i / o.fps, o);
+        h.target->start_read(i);
+        if (i > 0) hand_over(i - 1);
+        if (i + 1 < n) report(i + 1);
     }
+    hand_over(n - 1);
+    sink.finish();
+    report(n);
     if (encoder) {
         encoder->finish();
         fs::rename(video_tmp.path, o.video);

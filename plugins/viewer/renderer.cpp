@@ -11,6 +11,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -515,6 +516,7 @@ Offscreen::Offscreen(int width, int height, int samples) : w_(width), h_(height)
 }
 
 Offscreen::~Offscreen() {
+    if (pbo_[0]) glDeleteBuffers(2, pbo_);
     GLuint fbos[] = {fbo_, resolve_fbo_};
     glDeleteFramebuffers(samples_ ? 2 : 1, fbos);
     GLuint rbs[] = {colour_, depth_, resolve_colour_};
@@ -523,8 +525,7 @@ Offscreen::~Offscreen() {
 
 void Offscreen::bind() { glBindFramebuffer(GL_FRAMEBUFFER, fbo_); }
 
-void Offscreen::read(Image& out) {
-    if (out.width != w_ || out.height != h_) out = Image(w_, h_);
+void Offscreen::resolve() {
     GLuint from = fbo_;
     if (samples_) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
@@ -534,9 +535,46 @@ void Offscreen::read(Image& out) {
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
+}
+
+void Offscreen::read(Image& out) {
+    if (out.width != w_ || out.height != h_) out = Image(w_, h_);
+    resolve();
     glReadPixels(0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     out.flip_rows();
+}
+
+void Offscreen::start_read(int slot) {
+    const GLsizeiptr bytes = GLsizeiptr(w_) * h_ * 4;
+    if (!pbo_[0]) {
+        glGenBuffers(2, pbo_);
+        for (GLuint b : pbo_) {
+            glBindBuffer(GL_PIXEL_PACK_BUFFER, b);
+            glBufferData(GL_PIXEL_PACK_BUFFER, bytes, nullptr, GL_STREAM_READ);
+        }
+    }
+    resolve();
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, pbo_[slot & 1]);
+    glReadPixels(0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFlush();  // start on it now rather than at the next frame's first wait
+}
+
+void Offscreen::finish_read(int slot, Image& out) {
+    if (out.width != w_ || out.height != h_) out = Image(w_, h_);
+    const size_t row = size_t(w_) * 4;
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, pbo_[slot & 1]);
+    const auto* p = static_cast<const uint8_t*>(glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(row * size_t(h_)), GL_MAP_READ_BIT));
+    if (!p) {
+        glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+        throw Error("viewer: cannot map the pixel buffer of a frame");
+    }
+    // OpenGL's rows are bottom-up: copy them flipped, in one pass.
+    for (int y = 0; y < h_; ++y) std::memcpy(out.at(0, h_ - 1 - y), p + size_t(y) * row, row);
+    glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
 }
 
 } // namespace duet::viewer

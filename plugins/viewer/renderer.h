@@ -20,6 +20,11 @@ public:
     Offscreen& operator=(const Offscreen&) = delete;
     void bind();               // the target of the next draw
     void read(Image& out);     // resolves and reads the pixels (rows top to bottom)
+    // The same pixels in two halves, so a frame's read-back overlaps the next frame's drawing:
+    // start_read copies the frame into pixel buffer `slot` (0 or 1) and returns at once;
+    // finish_read(slot) waits for that copy and hands the pixels over (rows top to bottom).
+    void start_read(int slot);
+    void finish_read(int slot, Image& out);
     int width() const { return w_; }
     int height() const { return h_; }
 
@@ -27,6 +32,8 @@ private:
     int w_, h_, samples_;
     unsigned fbo_ = 0, colour_ = 0, depth_ = 0;         // what draws go into
     unsigned resolve_fbo_ = 0, resolve_colour_ = 0;     // single-sampled copy when multisampled
+    unsigned pbo_[2] = {0, 0};                          // pixel buffers of start_read (made on first use)
+    void resolve();                                      // binds the single-sampled picture for reading
 };
 
 class Renderer {

@@ -1,8 +1,12 @@
-// Headless rendering speed: one 1280 x 720 frame drawn and read back (what viewer.render does
-// per frame before ffmpeg), with and without multisampling; and the PNG encoding of a frame.
+// Headless rendering speed: one 1280 x 720 frame drawn and read back, with and without
+// multisampling, one frame at a time (frame) and overlapped through pixel buffers as
+// viewer.render reads them (frame_overlapped); the PNG encoding of a frame; and viewer.render
+// itself making 10 s of video (drawing, read-back and ffmpeg all at once: video_10s).
 #include "context.h"
 #include "mannequin.h"
+#include "render.h"
 #include "renderer.h"
+#include "test_support.h"
 #include "scene.h"
 
 #include <benchmark/benchmark.h>
@@ -50,6 +54,55 @@ void frame(benchmark::State& state) {
     state.SetLabel(ctx->describe());
 }
 
+void frame_overlapped(benchmark::State& state) {
+    const int w = 1280, h = 720, samples = int(state.range(0));
+    std::unique_ptr<GlContext> ctx;
+    try {
+        ctx = make_headless_context();
+    } catch (const std::exception& e) {
+        state.SkipWithError(e.what());
+        return;
+    }
+    Renderer r;
+    Offscreen target(w, h, samples);
+    Couple c = couple();
+    Image img;
+    double t = 0;
+    int i = 0;
+    for (auto _ : state) {
+        Scene s = build_scene(c, t);
+        Camera cam = Camera::of(CameraPreset::Follow);
+        cam.target = s.focus;
+        target.bind();
+        r.draw(s, cam, w, h, true);
+        target.start_read(i);
+        if (i > 0) target.finish_read(i - 1, img);
+        benchmark::DoNotOptimize(img.rgba.data());
+        t += 1.0 / 30;
+        ++i;
+    }
+    state.counters["frames/s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+    state.SetLabel(ctx->describe());
+}
+
+void video_10s(benchmark::State& state) {
+    Couple c = couple();
+    RenderOptions o;
+    o.video = duet::test::temp_dir("bench-video") + "/v.mp4";
+    o.to = 10;
+    o.audio = false;
+    int frames = 0;
+    for (auto _ : state) {
+        try {
+            frames += render(c, o).frames;
+        } catch (const std::exception& e) {
+            state.SkipWithError(e.what());
+            return;
+        }
+    }
+    state.counters["frames/s"] = benchmark::Counter(double(frames), benchmark::Counter::kIsRate);
+}
+
 void png(benchmark::State& state) {
     auto ctx = make_headless_context();
     Renderer r;
@@ -67,4 +120,6 @@ void png(benchmark::State& state) {
 } // namespace
 
 BENCHMARK(frame)->Arg(0)->Arg(4)->ArgName("samples")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
+BENCHMARK(frame_overlapped)->Arg(0)->ArgName("samples")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
+BENCHMARK(video_10s)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(2);
 BENCHMARK(png)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);

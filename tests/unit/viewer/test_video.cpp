@@ -4,6 +4,7 @@
 
 #include "audio.h"
 #include "encoder.h"
+#include "mannequin.h"
 #include "gl_support.h"
 #include "plans.h"
 #include "test_support.h"
@@ -73,6 +74,33 @@ TEST_CASE("render writes duration x fps numbered PNG frames of the asked size") 
     CHECK(last.height == 96);
     CHECK(!fs::exists(o.frames + "/frame_000019.png"));
     CHECK(frame_count(90.0, 30) == 2700);
+}
+
+TEST_CASE("the overlapped pipeline writes the very frames a one-at-a-time snapshot draws") {
+    // render() reads frames back through pixel buffers while the next is drawn and writes them on
+    // another thread; snapshot() draws, reads and flips one frame with nothing in flight. Both
+    // must give the same pixels, frame after frame, in order, for moving dancers.
+    require_context();
+    Couple c;
+    c.leader = std::make_shared<Motion>(mannequin_motion(0, 0, 0, 2, 60, 1));
+    c.partner = std::make_shared<Motion>(mannequin_motion(kPartnerDistance, 0, 3.14159265, 2, 60, 1));
+    c.finish();
+    RenderOptions o;
+    o.width = 192;
+    o.height = 108;
+    o.fps = 10;
+    o.to = 1.3;
+    o.frames = duet::test::temp_dir("viewer-overlap") + "/frames";
+    RenderResult r = render(c, o);
+    REQUIRE(r.frames == 13);
+    for (int i = 0; i < r.frames; ++i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "/frame_%06d.png", i + 1);
+        INFO("frame " << i + 1);
+        Image drawn = decode_png(read_file(o.frames + name), name);
+        Image alone = snapshot(c, o.from + i / o.fps, o);
+        CHECK(drawn.rgba == alone.rgba);
+    }
 }
 
 TEST_CASE("the video holds one video and one audio stream, both of the song's length") {
