@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <malloc.h>
 #include <unistd.h>
 
 namespace duet::viewer {
@@ -75,11 +76,22 @@ std::string prepare_audio(const Couple& c, const RenderOptions& o, TempFile& wav
     return wav.path;
 }
 
+// Mesa's software renderer allocates and frees several megabytes of vertex and scene memory
+// for every frame. glibc hands blocks that large out as fresh mappings (or trims them off the
+// heap when freed), so each frame paid about 2000 page faults: a third of the job's CPU time
+// (perf, 90 frames: 184k faults, 6.2 s; with these settings 49k, 4.0 s). Keeping them in
+// the heap instead costs at most the trim threshold of memory held between frames.
+void keep_frame_memory() {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+}
+
 struct Headless {
     std::unique_ptr<GlContext> context;
     std::unique_ptr<Renderer> renderer;
     std::unique_ptr<Offscreen> target;
     Headless(const RenderOptions& o) {
+        keep_frame_memory();
         context = make_headless_context(o.context);
         renderer = std::make_unique<Renderer>();
         target = std::make_unique<Offscreen>(o.width, o.height, o.samples);
