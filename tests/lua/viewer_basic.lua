@@ -32,7 +32,10 @@ if have_dp and f then
   local svg = read(dir .. "/plan.svg")
   local steps = select(2, svg:gsub('class="step"', ""))
   assert(n > 0 and steps == n, ("chart: %d footprints, %d in the SVG"):format(n, steps))
-  assert(viewer.chart(plan, dir .. "/plan.png") == n)
+  local png_n, files = viewer.chart(plan, dir .. "/plan.png")
+  assert(png_n == n)
+  -- The files written: a plan that fits one page is the one PNG (chart.h).
+  assert(#files == 1 and files[1] == dir .. "/plan.png", table.concat(files, ", "))
   assert(read(dir .. "/plan.png"):sub(2, 4) == "PNG")
   ok, err = pcall(viewer.chart, plan, dir .. "/plan.pdf")
   assert(not ok and contains(err, ".svg, .png"), err)
