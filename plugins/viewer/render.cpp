@@ -76,11 +76,12 @@ std::string prepare_audio(const Couple& c, const RenderOptions& o, TempFile& wav
     return wav.path;
 }
 
-// Mesa's software renderer allocates and frees several megabytes of vertex and scene memory
-// for every frame. glibc hands blocks that large out as fresh mappings (or trims them off the
-// heap when freed), so each frame paid about 2000 page faults: a third of the job's CPU time
-// (perf, 90 frames: 184k faults, 6.2 s; with these settings 49k, 4.0 s). Keeping them in
-// the heap instead costs at most the trim threshold of memory held between frames.
+// Mesa's software renderer allocates and frees megabytes of vertex and scene memory for every
+// frame, which glibc hands out as fresh mappings (or trims off the heap when freed): page faults
+// every frame. perf, 120 frames of two mannequins with ffmpeg: 224k faults and 6.6 s of CPU
+// before, 33k and 3.5 s with these settings; for the main job's dancers, whose frames cost
+// mostly rasterizing and x264, the saving is a few percent. Holding the memory in the heap costs
+// at most the trim threshold between frames.
 void keep_frame_memory() {
     mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
