@@ -8,7 +8,7 @@ pkg_check_modules(FLUIDSYNTH REQUIRED fluidsynth)
 # backends (imgui_impl_glfw, imgui_impl_opengl3); its imgui.pc requires stb (libstb-dev).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(duet_viewer_core STATIC
-  audio.cpp audio_file.cpp quiet_drivers.cpp camera.cpp chart.cpp context.cpp couple.cpp encoder.cpp font.cpp footprints.cpp
+  audio.cpp audio_file.cpp quiet_drivers.cpp camera.cpp chart.cpp chart_overview.cpp context.cpp couple.cpp encoder.cpp frame_sink.cpp font.cpp footprints.cpp
   image.cpp mannequin.cpp drawing.cpp render.cpp renderer.cpp scene.cpp window.cpp panel.cpp fluidsynth_loader.cpp)
 target_link_libraries(duet_viewer_core PUBLIC libduet PkgConfig::VIEWER_DEPS PkgConfig::IMGUI duet_audio_file)
 target_link_libraries(duet_viewer_core PUBLIC ${CMAKE_DL_LIBS})
