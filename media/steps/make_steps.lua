@@ -4,9 +4,11 @@
 --
 -- The clips are the leader moves of the salsa moves file (Mambo, Rumba, Cumbia, Diagonal, Pasito,
 -- TurnRight) danced by stepspace's procedural model (plugins/stepspace/motion/procedural_steps.cpp) on
--- a skeleton with the CMU joint names and channel layout, 30 fps. Two decimals keep the files
--- small (about 55 KB each) and world positions within 0.02 cm. Deterministic: running it again
--- writes the same bytes.
+-- a skeleton with the CMU joint names and channel layout, 30 fps: by the leader (mambo_leader.bvh)
+-- and in the follower's own style (mambo_follower.bvh), two takes each (mambo_leader_2.bvh), 24
+-- clips. "leader" / "follower" in the names let the synthesis give each dancer her own. Two
+-- decimals keep the files small (about 60 KB each) and world positions within 0.02 cm.
+-- Deterministic: running it again writes the same bytes.
 local stepspace = require "stepspace"
 
 local out = arg and arg[1] or "media/steps"

@@ -1,7 +1,7 @@
 -- stepspace from Lua: load_bvh, Motion methods, contacts, save_bvh round trip, the databases.
 local stepspace = require "stepspace"
 
-local m = stepspace.load_bvh("media/steps/mambo.bvh")
+local m = stepspace.load_bvh("media/steps/mambo_leader.bvh")
 assert(tostring(m):match("^duet.Motion"), tostring(m))
 assert(m:frames() == 106, m:frames())
 assert(math.abs(m:fps() - 30) < 1e-6)
@@ -42,7 +42,7 @@ local best = db:query { foot = "left", f0z = -20, f1x = -35, f1z = -15, f1yaw = 
 assert(#best == 3 and best[1].distance <= best[2].distance)
 assert(best[1].foot == "left")
 
-local db2 = stepspace.database { "media/steps/mambo.bvh", "media/steps/cumbia.bvh" }
+local db2 = stepspace.database { "media/steps/mambo_leader.bvh", "media/steps/cumbia_leader.bvh" }
 assert(db2:size() > 0 and db2:size() < db:size())
 local cache = os.tmpname()
 db2:save(cache)

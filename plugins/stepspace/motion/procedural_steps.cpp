@@ -5,6 +5,7 @@
 
 #include "duet/builtin_skeleton.h"
 #include "duet/error.h"
+#include "duet/random.h"
 #include "duet/two_bone.h"
 
 #include <algorithm>
@@ -50,6 +51,109 @@ glm::dquat basis_rotation(glm::dvec3 b0, glm::dvec3 f0, glm::dvec3 b, glm::dvec3
     return glm::normalize(glm::quat_cast(target * glm::transpose(rest)));
 }
 
+// The salsa body's figures. Targets marked "CMU" were measured on the CMU salsa couples with
+// scripts/naturalness.lua (pairs 01-08, both dancers pooled; definitions in its --help); the
+// model's own amplitudes are set so that its clips, danced by the main job, come out near them.
+namespace figure {
+// Hips down-up per step: CMU 2.1 cm peak-to-peak between successive touch-downs.
+constexpr double kBob = 2.2;
+// Hips over the support foot: CMU hips lateral offset from the ankle midpoint, amplitude 5.7 cm.
+// The pelvis moves this fraction of the way from the midpoint to the weighted foot.
+constexpr double kWeightShift = 0.6;
+// Cuban hip: CMU pelvis yaw against the feet, amplitude 17.3 deg; the hip line rolls with it.
+constexpr double kHipYaw = 15 * kDeg, kHipRoll = 6 * kDeg;
+// Chest against the pelvis (counter-rotation): the chest turns back this share of the hip yaw.
+constexpr double kChestCounter = 0.5;
+// Trunk tilt: CMU hips->chest amplitude 3.9 deg forward, 4.2 deg to the side.
+constexpr double kTiltForward = 3.5 * kDeg, kTiltSide = 4 * kDeg, kLean = 3 * kDeg;
+// Heel-toe roll: CMU ankle->toe pitch amplitude 20.7 deg: toe-off (heel up, the toes bend and
+// stay flat), then heel strike (toe up) before the foot lands flat. The model rolls only while
+// the foot is in the air (planted feet stay flat, the known contacts), a third of the frames a
+// real foot rolls in, so its toe-off peaks as in walking (45 deg) for the measured amplitude to
+// come out near the real one; the heel strike stays small (14 deg): a foot that flattens from
+// further up slaps its toe down at touch-down (landing 100 cm/s at 24 deg in the main job).
+constexpr double kToeOff = 45 * kDeg, kHeelStrike = 14 * kDeg;
+// Elbows: CMU median 98 deg (never locked straight); a bend of 80 deg leaves 100 deg.
+constexpr double kElbowBend = 80 * kDeg, kElbowSwing = 12 * kDeg;
+// Free arms: CMU wrist speed relative to the chest, median 58 cm/s.
+constexpr double kArmSwing = 16 * kDeg;
+}  // namespace figure
+
+// How one dancer carries the figures: amplitudes as factors of the figures above, an arm
+// carriage and phases, drawn from a style seed. Two seeds, two people.
+struct Style {
+    uint64_t seed = 0;
+    double bob = 1, shift = 1, hip = 1, tilt = 1, roll = 1, arms = 1;
+    double arm_down = 70 * kDeg;   // upper arm below the T-pose (70 = hanging close to the body)
+    double arm_forward = 10 * kDeg;
+    double elbow = figure::kElbowBend;
+    double phase = 0;              // of the trunk and arm oscillations, radians
+};
+
+// A uniform number in [-1, 1] that depends only on (seed, index, channel): per-step variation.
+double jitter(uint64_t seed, int64_t index, int channel) {
+    Random r(seed * 0x9E3779B97F4A7C15ULL + uint64_t(index) * 1000003ULL + uint64_t(channel) * 7919ULL);
+    return 2 * r.uniform() - 1;
+}
+
+Style make_style(uint64_t seed, bool follower) {
+    Style s;
+    s.seed = seed;
+    auto vary = [&](int channel, double spread) { return 1 + spread * jitter(seed, -1, channel); };
+    s.bob = vary(0, 0.15), s.shift = vary(1, 0.1), s.hip = vary(2, 0.15), s.tilt = vary(3, 0.2);
+    s.roll = vary(4, 0.2), s.arms = vary(5, 0.2);
+    s.phase = M_PI * jitter(seed, -1, 6);
+    if (follower) {  // her own carriage: arms held higher and more forward, elbows more bent, more hip
+        s.arm_down = 35 * kDeg, s.arm_forward = 35 * kDeg, s.elbow = 95 * kDeg;
+        s.hip *= 1.15, s.roll *= 1.2, s.arms *= 1.2;
+    }
+    s.arm_down += 8 * kDeg * jitter(seed, -1, 7);
+    s.elbow += 8 * kDeg * jitter(seed, -1, 8);
+    return s;
+}
+
+// A smooth, seeded wobble in [-1, 1] (two incommensurate sines), so that no two bars repeat.
+double wobble(const Style& st, int channel, double t) {
+    const double f1 = 0.37 + 0.2 * (jitter(st.seed, -2, channel) + 1), f2 = 0.91 + 0.3 * (jitter(st.seed, -3, channel) + 1);
+    const double p1 = M_PI * jitter(st.seed, -4, channel), p2 = M_PI * jitter(st.seed, -5, channel);
+    return 0.6 * std::sin(2 * M_PI * f1 * t + p1) + 0.4 * std::sin(2 * M_PI * f2 * t + p2);
+}
+
+// A per-beat factor 1 +- spread, eased from one beat's draw to the next.
+double per_beat(const Style& st, int channel, double beats, double spread) {
+    const double b = std::floor(beats);
+    const double a = jitter(st.seed, int64_t(b), channel), c = jitter(st.seed, int64_t(b) + 1, channel);
+    return 1 + spread * (a + smoothstep(beats - b) * (c - a));
+}
+
+// The swing of one foot, u in [0, 1] from lift-off to touch-down.
+// Horizontal progress: starts gently (the heel peels off first) and eases in over a long tail,
+// so the foot slows down before it lands (CMU: 13 cm/s vertically over the last 3 frames).
+double swing_progress(double u) {
+    const double v = std::clamp((u - 0.1) / 0.9, 0.0, 1.0);
+    const double r = 1 - v;
+    return 1 - r * r * r * r * (1 + 4 * v);
+}
+// Height above the ground (share of the lift): rises from 0 and settles slowly (double zero at
+// touch-down), the peak at 40 % of the swing.
+double swing_height(double u) {
+    u = std::clamp(u, 0.0, 1.0);
+    return u * u * (1 - u) * (1 - u) * (1 - u) / (0.16 * 0.216);
+}
+// Foot pitch (positive: toe down, heel up): toe-off in the first 55 %, heel strike after.
+double swing_pitch(double u) {
+    if (u <= 0 || u >= 1) return 0;
+    if (u < 0.55) return figure::kToeOff * std::pow(std::sin(M_PI * u / 0.55), 2);
+    return -figure::kHeelStrike * std::pow(std::sin(M_PI * (u - 0.55) / 0.45), 2);
+}
+// How far the ankle must rise for a pitched foot to keep its sole above the floor: the ball
+// (under the toe joint) for toe-off, the heel for heel strike.
+double sole_raise(double pitch) {
+    const glm::dquat q = glm::angleAxis(pitch, glm::dvec3(1, 0, 0));
+    const glm::dvec3 heel(0, -kAnkleHeight, -3), ball(0, -kAnkleHeight, 12);
+    return std::max(0.0, -std::min((q * heel).y, (q * ball).y) - kAnkleHeight);
+}
+
 struct FootState {
     FootPlacement at;       // planted placement (or the last one)
     FootPlacement from, to; // during a swing
@@ -68,6 +172,7 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
     m.frame_time = 1.0 / o.fps;
     m.source = name;
     const Skeleton& sk = m.skeleton;
+    const Style st = make_style(o.style_seed, o.follower);
 
     // 1. The foot events, one step per beat, touch-down on the beat.
     FootState feet[2];
@@ -89,13 +194,14 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
     const int frames = int(std::lround(duration * o.fps)) + 1;
     m.resize(frames);
 
-    // Per frame: foot placements, heights and the weight (0 = on the left foot, 1 = right).
+    // Per frame: foot placements, heights, pitch and the weight (0 = on the left foot, 1 = right).
     std::vector<FootPlacement> foot_at[2];
-    std::vector<double> foot_lift[2], weight(size_t(frames), 0.5);
+    std::vector<double> foot_lift[2], foot_pitch[2], weight(size_t(frames), 0.5);
     std::vector<char> planted[2];
     for (int s = 0; s < 2; ++s) {
         foot_at[s].assign(size_t(frames), s == 0 ? feet[0].at : feet[1].at);
         foot_lift[s].assign(size_t(frames), 0.0);
+        foot_pitch[s].assign(size_t(frames), 0.0);
         planted[s].assign(size_t(frames), 1);
     }
     for (int s = 0; s < 2; ++s) {
@@ -111,16 +217,17 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
             if (e < events.size() && events[e].lift < t - 1e-9) {  // in the air
                 const Event& ev = events[e];
                 const double u = (t - ev.lift) / (ev.touch - ev.lift);
-                const double sh = smoothstep(u);
+                const double sh = swing_progress(u);
                 foot_at[s][size_t(f)] = {ev.from.x + sh * (ev.to.x - ev.from.x), ev.from.z + sh * (ev.to.z - ev.from.z),
                                          wrap_angle(ev.from.yaw + sh * wrap_angle(ev.to.yaw - ev.from.yaw))};
-                const double w = 2 * u - 1;
-                foot_lift[s][size_t(f)] = o.lift * (1 - w * w * w * w);
+                foot_pitch[s][size_t(f)] = swing_pitch(u);
+                foot_lift[s][size_t(f)] = o.lift * swing_height(u) + sole_raise(foot_pitch[s][size_t(f)]);
                 planted[s][size_t(f)] = 0;
             }
         }
     }
-    // Weight: moves onto a foot as it lands, over the first half of the next beat.
+    // Weight: moves onto a foot as it lands, over the first half of the next beat (the lag of a
+    // real weight transfer: the pelvis follows the foot, it does not lead it).
     {
         double w = 0.5;
         size_t e = 0;
@@ -148,7 +255,9 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
     for (int f = 0; f < frames; ++f) {
         const FootPlacement& l = foot_at[0][size_t(f)];
         const FootPlacement& r = foot_at[1][size_t(f)];
-        const double w = 0.25 + 0.5 * weight[size_t(f)];  // never fully over one foot
+        const double beats = f * m.frame_time / o.beat;
+        const double shift = 0.5 * figure::kWeightShift * st.shift * per_beat(st, 10, beats, 0.12);
+        const double w = 0.5 + shift * 2 * (weight[size_t(f)] - 0.5);  // never fully over one foot
         px[size_t(f)] = l.x + w * (r.x - l.x);
         pz[size_t(f)] = l.z + w * (r.z - l.z);
         const double yl = prev_yaw + wrap_angle(l.yaw - prev_yaw), yr = prev_yaw + wrap_angle(r.yaw - prev_yaw);
@@ -157,10 +266,11 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
     smooth(px, 0.3);
     smooth(pz, 0.3);
     smooth(yaw, 0.3);
-    // Height: the standing height less a bob, lowered where a leg could not reach its foot.
+    // Height: the standing height, lowered where a leg could not reach its foot, then the knees'
+    // down-up on every beat (lowest just after the touch-down, as the knee takes the weight).
     const double reach = 0.985 * (kThigh + kShin);
     for (int f = 0; f < frames; ++f) {
-        double h = kAnkleHeight + kHipDrop + 0.97 * (kThigh + kShin) - 1.0 * std::abs(weight[size_t(f)] - 0.5);
+        double h = kAnkleHeight + kHipDrop + 0.955 * (kThigh + kShin);
         for (int s = 0; s < 2; ++s) {
             const glm::dvec3 side = glm::dvec3(std::sin(yaw[size_t(f)]), 0, std::cos(yaw[size_t(f)])) * (s == 0 ? -kHipSide : kHipSide);
             const double dx = foot_at[s][size_t(f)].x - (px[size_t(f)] + side.x), dz = foot_at[s][size_t(f)].z - (pz[size_t(f)] + side.z);
@@ -180,43 +290,69 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
         smooth(sm, 0.4);
         for (int f = 0; f < frames; ++f) py[size_t(f)] = std::min(sm[size_t(f)], py[size_t(f)]);
     }
+    // The down-up only lowers the hips, so the legs still reach; it fades in over the first beat.
+    const double first_touch = events.empty() ? 0 : events.front().touch, last_touch = events.empty() ? 0 : events.back().touch;
+    for (int f = 0; f < frames; ++f) {
+        const double t = f * m.frame_time, beats = t / o.beat;
+        const double dancing = smoothstep((t - first_touch + o.beat) / o.beat) * smoothstep((last_touch + o.beat - t) / o.beat);
+        const double bob = figure::kBob * st.bob * per_beat(st, 11, beats, 0.15) * dancing;
+        py[size_t(f)] -= bob * 0.5 * (1 + std::cos(2 * M_PI * (beats - 0.15)));
+    }
 
     // 3. Joint rotations per frame.
-    const int hips = sk.index("Hips"), lowerback = sk.index("LowerBack");
+    const int hips = sk.index("Hips"), lowerback = sk.index("LowerBack"), neck = sk.index("Neck");
     const FootJoints legs[2] = {find_foot_joints(sk, Foot::Left), find_foot_joints(sk, Foot::Right)};
     const int arm[2] = {sk.index("LeftArm"), sk.index("RightArm")};
     const int forearm[2] = {sk.index("LeftForeArm"), sk.index("RightForeArm")};
+    const glm::dvec3 lateral(1, 0, 0), forward(0, 0, 1);
     for (int f = 0; f < frames; ++f) {
+        const double t = f * m.frame_time, beats = t / o.beat;
         const double sway = (weight[size_t(f)] - 0.5) * 2;  // -1 on the left foot, +1 on the right
-        // Salsa hip: the pelvis tilts and twists over the weighted leg; the spine takes it back.
-        const double roll = -7 * kDeg * sway, twist = 8 * kDeg * sway;
-        const glm::dquat hips_q = facing(yaw[size_t(f)]) * about(kUp, twist) * about({0, 0, 1}, roll);
+        // Cuban hip: the pelvis rolls and twists over the weighted leg; the spine takes the roll
+        // back and turns the chest against the hips.
+        const double hip = st.hip * per_beat(st, 12, beats, 0.15);
+        const double roll = -figure::kHipRoll * st.roll * sway, twist = figure::kHipYaw * hip * sway;
+        const glm::dquat pelvis = about(kUp, twist) * about(forward, roll);
+        const glm::dquat hips_q = facing(yaw[size_t(f)]) * pelvis;
         m.root_positions[size_t(f)] = {px[size_t(f)], py[size_t(f)], pz[size_t(f)]};
         m.rotation(f, hips) = hips_q;
-        m.rotation(f, lowerback) = glm::inverse(about(kUp, twist) * about({0, 0, 1}, roll)) * about(kUp, -0.3 * twist);
+        // The trunk tilts (at the lower back, so the whole hips->chest line leans): forward with
+        // the knees' down-up, sideways over the weighted leg, with a seeded wobble; the neck takes
+        // half of it back so the head stays nearer level.
+        const double tilt_fwd = figure::kLean + st.tilt * (figure::kTiltForward * std::sin(2 * M_PI * beats + st.phase) * 0.7 +
+                                                          figure::kTiltForward * 0.5 * wobble(st, 20, t));
+        const double tilt_side = st.tilt * (figure::kTiltSide * -sway * 0.8 + figure::kTiltSide * 0.4 * wobble(st, 21, t));
+        const glm::dquat tilt = about(lateral, tilt_fwd) * about(forward, tilt_side);
+        m.rotation(f, lowerback) = glm::inverse(pelvis) * about(kUp, -figure::kChestCounter * twist) * tilt;
+        m.rotation(f, neck) = about(lateral, -0.5 * tilt_fwd) * about(forward, -0.5 * tilt_side);
 
         const glm::dvec3 root(px[size_t(f)], py[size_t(f)], pz[size_t(f)]);
         for (int s = 0; s < 2; ++s) {
             const FootJoints& leg = legs[s];
             const FootPlacement& at = foot_at[s][size_t(f)];
-            const glm::dvec3 hip = root + hips_q * sk.joints[size_t(leg.hip)].offset;  // the HipJoint has no rotation
+            const glm::dvec3 hip_at = root + hips_q * sk.joints[size_t(leg.hip)].offset;  // the HipJoint has no rotation
             const glm::dvec3 ankle(at.x, kAnkleHeight + foot_lift[s][size_t(f)], at.z);
             const glm::dvec3 front = direction_of_yaw(at.yaw);
-            const TwoBoneResult ik = solve_two_bone(hip, kThigh, kShin, ankle, 0.5 * (hip + ankle) + 40.0 * front);
-            const glm::dquat thigh_w = basis_rotation({0, -1, 0}, {0, 0, 1}, ik.middle - hip, front);
+            const TwoBoneResult ik = solve_two_bone(hip_at, kThigh, kShin, ankle, 0.5 * (hip_at + ankle) + 40.0 * front);
+            const glm::dquat thigh_w = basis_rotation({0, -1, 0}, {0, 0, 1}, ik.middle - hip_at, front);
             const glm::dquat shin_w = basis_rotation({0, -1, 0}, {0, 0, 1}, ik.end - ik.middle, front);
-            const glm::dquat foot_w = facing(at.yaw);
+            const double pitch = foot_pitch[s][size_t(f)];
+            const glm::dquat foot_w = facing(at.yaw) * about(lateral, pitch);
             m.rotation(f, leg.hip) = glm::inverse(hips_q) * thigh_w;
             m.rotation(f, leg.knee) = glm::inverse(thigh_w) * shin_w;
             m.rotation(f, leg.ankle) = glm::inverse(shin_w) * foot_w;
+            // Toe-off: the toes bend up and stay flat on the floor while the heel rises.
+            if (leg.toe >= 0) m.rotation(f, leg.toe) = about(lateral, -std::max(0.0, pitch));
         }
-        // Arms hang bent at the elbow and swing against the opposite foot.
+        // Free arms: bent at the elbow, swinging against the opposite foot, with a seeded wobble.
         for (int s = 0; s < 2; ++s) {
             const double side = s == 0 ? 1 : -1;
             const FootPlacement other = relative_to({px[size_t(f)], pz[size_t(f)], yaw[size_t(f)]}, foot_at[1 - s][size_t(f)]);
-            const double swing = std::clamp(other.x / 25.0, -1.0, 1.0) * 18 * kDeg;
-            m.rotation(f, arm[s]) = about({1, 0, 0}, -swing) * about({0, 0, 1}, -side * 72 * kDeg);
-            m.rotation(f, forearm[s]) = about(kUp, -side * 45 * kDeg);
+            const double swing = st.arms * (std::clamp(other.x / 25.0, -1.0, 1.0) * figure::kArmSwing +
+                                            0.5 * figure::kArmSwing * wobble(st, 30 + s, t));
+            const double bend = st.elbow + st.arms * figure::kElbowSwing * (0.6 * std::sin(M_PI * beats + st.phase + s) + 0.4 * wobble(st, 32 + s, t));
+            m.rotation(f, arm[s]) = about(lateral, -st.arm_forward - swing) * about(forward, -side * st.arm_down);
+            m.rotation(f, forearm[s]) = about(kUp, -side * bend);
         }
     }
 
@@ -254,8 +390,22 @@ std::vector<ProceduralClip> make_builtin_clips(const ProceduralOptions& o) {
         {"pasito", {{0, 20, 10, 0}, {0, 20, -30, 0}, {0, 20, 10, 0}, {0, 0, -20, 0}, {1, 20, -10, 0}, {1, 20, 30, 0}, {1, 20, -10, 0}, {1, 0, 20, 0}}},
         {"turn_right", {{0, 20, -20, 0}, {1, -20, 20, -179}, {0, 0, 20, -179}, {2}, {1, -20, 20, 0}, {0, 20, -20, 0}, {1, 0, 20, 0}, {2}}},
     };
+    // Two people: the same steps in two styles, named for the database's role filter; and each
+    // move danced twice per role with other per-beat draws ("mambo_leader_2"), so that the
+    // synthesis has more than one take of a step to choose from and bars do not repeat.
+    struct Role { const char* suffix; bool follower; uint64_t seed; };
+    const Role roles[2] = {{"_leader", false, 11}, {"_follower", true, 23}};
+    constexpr int kTakes = 2;
     std::vector<ProceduralClip> clips;
-    for (const Move& mv : moves) clips.push_back(make_procedural_clip(mv.name, mv.steps, o));
+    for (int take = 1; take <= kTakes; ++take)
+        for (const Role& role : roles)
+            for (size_t i = 0; i < moves.size(); ++i) {
+                ProceduralOptions styled = o;
+                styled.follower = role.follower;
+                styled.style_seed = o.style_seed * 1000 + role.seed * 10 + i + 100 * uint64_t(take - 1);
+                const std::string name = std::string(moves[i].name) + role.suffix + (take > 1 ? "_" + std::to_string(take) : "");
+                clips.push_back(make_procedural_clip(name, moves[i].steps, styled));
+            }
     return clips;
 }
 

@@ -2,14 +2,19 @@
 //
 // From a list of footsteps given as danceplan steps (active foot, X, Z relative to the support
 // foot, Rot in degrees, FORMATS.md) it animates a skeleton with the CMU joint names, hierarchy
-// and channel layout: swing-foot paths (smooth, lifted), a pelvis path that carries the weight
-// onto the stepping foot, knees by two-bone leg IK (duet/two_bone.h), the salsa hip motion
-// (pelvis sway and tilt over the weighted leg, counter-rotated by the spine) and arms that
-// swing against the feet. Because the model places the feet, the true contacts are known.
+// and channel layout as a salsa body, with figures measured on the CMU salsa couples
+// (procedural_steps.cpp, namespace figure): the weight follows the stepping foot with a lag, the
+// knees give the hips a down-up of about 2 cm on every beat (two-bone leg IK, duet/two_bone.h),
+// Cuban hip motion (lateral shift, roll and yaw against the feet), a chest that counter-rotates
+// and tilts, a heel-toe roll (toe-off with the toes bent, heel strike), a low swing arc that
+// slows down before it lands, and free arms bent at the elbow that swing against the feet. A
+// style seed varies the amplitudes per dancer and per beat. Because the model places the
+// feet, the true contacts are known (the foot is flat wherever it is planted).
 #pragma once
 
 #include "contacts.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -26,9 +31,11 @@ struct ProceduralOptions {
     double beat = 0.35;        // seconds per beat (touch-downs fall on the beats)
     double swing = 0.5;        // fraction of a beat spent in the air
     double fps = 30;
-    double lift = 9;           // cm the swinging ankle rises at most
+    double lift = 5.5;         // cm the swinging foot rises at most (CMU salsa swing peak 5-6 cm)
     int lead_in_beats = 1;     // standing still before the first step
     int lead_out_beats = 1;
+    uint64_t style_seed = 1;   // the dancer's styling and per-beat variation; same seed, same clip
+    bool follower = false;     // the follower's carriage (arms higher, elbows more bent, more hip)
 };
 
 struct ProceduralClip {
@@ -42,8 +49,10 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
                                     const ProceduralOptions& options = {});
 
 // The built-in example set: the leader moves of the salsa moves file (Mambo, Rumba, Cumbia,
-// Diagonal, Pasito, TurnRight) with their step sizes and turns. (Partner moves are their
-// mirror images, which the database adds by mirroring.)
+// Diagonal, Pasito, TurnRight) with their step sizes and turns, danced twice: first by the
+// leader ("mambo_leader", ...), then in the follower's own style ("mambo_follower", ...), so
+// that the synthesis's role filter gives each dancer hers. (Partner steps are their mirror
+// images, which the database adds by mirroring.)
 std::vector<ProceduralClip> make_builtin_clips(const ProceduralOptions& options = {});
 
 } // namespace duet::stepspace

@@ -1,0 +1,202 @@
+// The procedural step model dances as a salsa body (procedural_steps.h): the properties the
+// naturalness measures look for (/work design NATURALNESS.md, scripts/naturalness.lua), checked
+// on the built-in clips themselves, where the true contacts are known.
+#include <doctest/doctest.h>
+
+#include "duet/bvh.h"
+#include "procedural_steps.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace duet;
+using namespace duet::stepspace;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+struct Positions {
+    std::vector<std::vector<glm::dvec3>> at;  // [frame][joint], world cm
+    const glm::dvec3& operator()(int f, int j) const { return at[size_t(f)][size_t(j)]; }
+};
+
+Positions positions_of(const Motion& m) {
+    Positions p;
+    for (int f = 0; f < m.frames(); ++f) p.at.push_back(m.world_pose(f).positions);
+    return p;
+}
+
+double median(std::vector<double> v) {
+    REQUIRE(!v.empty());
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+std::vector<int> touch_downs(const ProceduralClip& clip) {
+    std::vector<int> out;
+    for (const Contact& c : clip.contacts)
+        if (c.first > 0) out.push_back(c.first);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+// Angle at joint b between b->a and b->c, degrees.
+double angle_at(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+    return std::acos(std::clamp(glm::dot(glm::normalize(a - b), glm::normalize(c - b)), -1.0, 1.0)) / kDeg;
+}
+
+} // namespace
+
+TEST_CASE("procedural body: the hips go down and up 1-4 cm on every step") {
+    std::vector<double> all;
+    for (const ProceduralClip& clip : make_builtin_clips()) {
+        CAPTURE(clip.name);
+        const Positions p = positions_of(clip.motion);
+        const int hips = clip.motion.skeleton.index("Hips");
+        const std::vector<int> td = touch_downs(clip);
+        std::vector<double> ranges;
+        for (size_t i = 0; i + 1 < td.size(); ++i) {
+            double lo = 1e300, hi = -1e300;
+            for (int f = td[i]; f <= td[i + 1]; ++f) lo = std::min(lo, p(f, hips).y), hi = std::max(hi, p(f, hips).y);
+            ranges.push_back(hi - lo);
+        }
+        // Wide steps (cumbia's 35 cm) lower the hips further so the legs reach: up to 6 cm there.
+        CHECK(median(ranges) >= 1.0);
+        CHECK(median(ranges) <= 6.0);
+        all.insert(all.end(), ranges.begin(), ranges.end());
+    }
+    CHECK(median(all) >= 1.0);  // CMU: 2.1 cm
+    CHECK(median(all) <= 4.0);
+}
+
+TEST_CASE("procedural body: heel-toe roll of at least 12 degrees, feet flat where planted") {
+    for (const ProceduralClip& clip : make_builtin_clips()) {
+        CAPTURE(clip.name);
+        const Positions p = positions_of(clip.motion);
+        const Skeleton& sk = clip.motion.skeleton;
+        for (int s = 0; s < 2; ++s) {
+            const FootJoints j = find_foot_joints(sk, Foot(s));
+            std::vector<double> pitch;
+            for (int f = 0; f < clip.motion.frames(); ++f) {
+                const glm::dvec3 d = p(f, j.toe) - p(f, j.ankle);
+                pitch.push_back(std::atan2(d.y, std::hypot(d.x, d.z)) / kDeg);
+            }
+            const auto [lo, hi] = std::minmax_element(pitch.begin(), pitch.end());
+            CHECK((*hi - *lo) / 2 >= 12.0);
+            for (const Contact& c : clip.contacts)
+                if (int(c.foot) == s)
+                    for (int f = c.first; f <= c.last; ++f) CHECK(std::abs(pitch[size_t(f)] - pitch[size_t(c.first)]) < 0.5);
+        }
+    }
+}
+
+TEST_CASE("procedural body: feet slow down before they land, the swing arc stays low") {
+    ProceduralOptions o;
+    o.fps = 60;  // the main job's rate: enough frames in a 0.175 s swing to see it slow down
+    for (const ProceduralClip& clip : make_builtin_clips(o)) {
+        CAPTURE(clip.name);
+        const Motion& m = clip.motion;
+        const Positions p = positions_of(m);
+        std::vector<double> slowdown, peaks;
+        for (const Contact& c : clip.contacts) {
+            if (c.first < 12) continue;
+            const FootJoints j = find_foot_joints(m.skeleton, c.foot);
+            // The sole's height above the floor: the lower of the heel (under the ankle) and the ball.
+            auto sole = [&](int f) { return std::min(p(f, j.ankle).y - 8, p(f, j.toe).y - 3); };
+            double last3 = 0, fastest = 0, peak = 0;
+            for (int f = c.first - 10; f < c.first; ++f) {
+                const double v = std::abs(sole(f + 1) - sole(f - 1)) / 2;
+                fastest = std::max(fastest, v);
+                if (f >= c.first - 3) last3 += v / 3;
+                peak = std::max(peak, sole(f));
+            }
+            slowdown.push_back(last3 / fastest);
+            peaks.push_back(peak);
+        }
+        // Over the last 3 frames the foot comes down at under half its fastest (the old model's
+        // lift, 1 - w^4, was fastest there, about 0.8 of it: it slammed).
+        CHECK(median(slowdown) < 0.5);
+        CHECK(median(peaks) >= 3.0);  // CMU swing peak 5-6 cm
+        CHECK(median(peaks) <= 8.0);
+    }
+}
+
+TEST_CASE("procedural body: the elbows stay bent, never locked straight") {
+    for (const ProceduralClip& clip : make_builtin_clips()) {
+        CAPTURE(clip.name);
+        const Positions p = positions_of(clip.motion);
+        const Skeleton& sk = clip.motion.skeleton;
+        for (const char* side : {"Left", "Right"}) {
+            const int arm = sk.index(std::string(side) + "Arm"), elbow = sk.index(std::string(side) + "ForeArm"),
+                      wrist = sk.index(std::string(side) + "Hand");
+            std::vector<double> angles;
+            for (int f = 0; f < clip.motion.frames(); ++f) angles.push_back(angle_at(p(f, arm), p(f, elbow), p(f, wrist)));
+            CHECK(*std::max_element(angles.begin(), angles.end()) < 150.0);
+            CHECK(median(angles) > 70.0);
+            CHECK(median(angles) < 130.0);
+        }
+    }
+}
+
+TEST_CASE("procedural body: the hips shift and turn over the support foot, the chest turns back") {
+    const ProceduralClip clip = make_builtin_clips()[0];  // mambo: forward and back, weight changes every beat
+    const Motion& m = clip.motion;
+    const Skeleton& sk = m.skeleton;
+    const Positions p = positions_of(m);
+    const int hips = sk.index("Hips"), lhip = sk.index("LeftUpLeg"), rhip = sk.index("RightUpLeg"), lsh = sk.index("LeftArm"),
+              rsh = sk.index("RightArm");
+    const FootJoints l = find_foot_joints(sk, Foot::Left), r = find_foot_joints(sk, Foot::Right);
+    std::vector<double> lateral, hip_yaw, chest_vs_hips;
+    for (int f = 0; f < m.frames(); ++f) {
+        const glm::dvec3 hipline = p(f, rhip) - p(f, lhip), shoulders = p(f, rsh) - p(f, lsh);
+        const glm::dvec3 feet = (p(f, l.toe) - p(f, l.ankle)) + (p(f, r.toe) - p(f, r.ankle));
+        const glm::dvec3 mid = 0.5 * (p(f, l.ankle) + p(f, r.ankle));
+        const glm::dvec3 across = glm::normalize(glm::dvec3(hipline.x, 0, hipline.z));
+        lateral.push_back(glm::dot(p(f, hips) - mid, across));
+        const double pelvis = std::atan2(hipline.x, hipline.z), chest = std::atan2(shoulders.x, shoulders.z);
+        const double feet_heading = std::atan2(-feet.z, feet.x);  // the feet's forward turned a quarter to the right, as the hip line
+        hip_yaw.push_back(wrap_angle(pelvis - feet_heading) / kDeg);
+        chest_vs_hips.push_back(wrap_angle(chest - pelvis) / kDeg);
+    }
+    auto range = [](const std::vector<double>& v) {
+        const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+        return *hi - *lo;
+    };
+    CHECK(range(lateral) / 2 >= 4.0);   // CMU: 5.7 cm amplitude
+    CHECK(range(lateral) / 2 <= 9.0);
+    CHECK(range(hip_yaw) / 2 >= 10.0);  // CMU: 17 degrees
+    CHECK(range(chest_vs_hips) / 2 >= 5.0);
+}
+
+TEST_CASE("procedural body: the follower has her own style, every clip its own variation, same seed same bytes") {
+    const std::vector<ProceduralClip> clips = make_builtin_clips();
+    REQUIRE(clips.size() == 24);
+    CHECK(clips[0].name == "mambo_leader");
+    CHECK(clips[6].name == "mambo_follower");
+    CHECK(clips[12].name == "mambo_leader_2");
+    const ProceduralClip& him = clips[0];
+    const ProceduralClip& her = clips[6];
+    REQUIRE(him.motion.frames() == her.motion.frames());
+    // Same steps, same truth; a different body: wrists relative to the hips differ by > 8 cm RMS.
+    CHECK(him.contacts.size() == her.contacts.size());
+    const Positions a = positions_of(him.motion), b = positions_of(her.motion);
+    const int hips = him.motion.skeleton.index("Hips");
+    double sum = 0;
+    int n = 0;
+    for (const char* w : {"LeftHand", "RightHand"}) {
+        const int j = him.motion.skeleton.index(w);
+        for (int f = 0; f < him.motion.frames(); ++f, ++n) {
+            const glm::dvec3 d = (a(f, j) - a(f, hips)) - (b(f, j) - b(f, hips));
+            sum += glm::dot(d, d);
+        }
+    }
+    CHECK(std::sqrt(sum / n) > 8.0);
+    // No two bars are copies: the same move in another seed differs.
+    ProceduralOptions other;
+    other.style_seed = 2;
+    const ProceduralClip again = make_builtin_clips(other)[0];
+    CHECK(format_bvh(again.motion, 2) != format_bvh(him.motion, 2));
+    CHECK(format_bvh(make_builtin_clips()[0].motion, 2) == format_bvh(him.motion, 2));
+}
