@@ -104,7 +104,7 @@ Style make_style(uint64_t seed, bool follower) {
     s.roll = vary(4, 0.2), s.arms = vary(5, 0.2);
     s.phase = M_PI * jitter(seed, -1, 6);
     if (follower) {  // her own carriage: arms held higher and more forward, elbows more bent, more hip
-        s.arm_down = 35 * kDeg, s.arm_forward = 35 * kDeg, s.elbow = 95 * kDeg;
+        s.arm_down = 25 * kDeg, s.arm_forward = 45 * kDeg, s.elbow = 100 * kDeg;
         s.hip *= 1.15, s.roll *= 1.2, s.arms *= 1.2;
     }
     s.arm_down += 8 * kDeg * jitter(seed, -1, 7);
@@ -319,9 +319,10 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
         // The trunk tilts (at the lower back, so the whole hips->chest line leans): forward with
         // the knees' down-up, sideways over the weighted leg, with a seeded wobble; the neck takes
         // half of it back so the head stays nearer level.
-        const double tilt_fwd = figure::kLean + st.tilt * (figure::kTiltForward * std::sin(2 * M_PI * beats + st.phase) * 0.7 +
-                                                          figure::kTiltForward * 0.5 * wobble(st, 20, t));
-        const double tilt_side = st.tilt * (figure::kTiltSide * -sway * 0.8 + figure::kTiltSide * 0.4 * wobble(st, 21, t));
+        // (The synthesis's blending keeps about 60 % of an example's tilt: hence the factors.)
+        const double tilt_fwd = figure::kLean + st.tilt * (figure::kTiltForward * std::sin(2 * M_PI * beats + st.phase) * 1.1 +
+                                                          figure::kTiltForward * 0.7 * wobble(st, 20, t));
+        const double tilt_side = st.tilt * (figure::kTiltSide * -sway * 1.3 + figure::kTiltSide * 0.6 * wobble(st, 21, t));
         const glm::dquat tilt = about(lateral, tilt_fwd) * about(forward, tilt_side);
         m.rotation(f, lowerback) = glm::inverse(pelvis) * about(kUp, -figure::kChestCounter * twist) * tilt;
         m.rotation(f, neck) = about(lateral, -0.5 * tilt_fwd) * about(forward, -0.5 * tilt_side);
