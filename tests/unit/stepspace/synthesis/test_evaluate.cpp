@@ -1,6 +1,8 @@
 // evaluate: the figures react to the errors they measure.
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "evaluate.h"
 #include "duet/footplan_convert.h"
 #include "test_plans.h"
@@ -68,7 +70,11 @@ TEST_CASE("couple figures of a translated copy") {
     CHECK(c.frames == s.leader.frames());
     CHECK(c.hip_median_cm == doctest::Approx(70));
     CHECK(c.hip_min_cm == doctest::Approx(70));
-    CHECK(c.trunk_min_cm == doctest::Approx(70).epsilon(0.01));
+    // Parallel trunks 70 cm apart: their closest points are 70 cm apart where the trunks stand
+    // upright, 70 cos(lean) where they lean along the offset (the built-in steps' trunks tilt,
+    // forward by up to about 10 degrees).
+    CHECK(c.trunk_min_cm <= 70 + 1e-6);
+    CHECK(c.trunk_min_cm >= 70 * std::cos(15 * M_PI / 180));
     CHECK(c.legs_min_cm < 71);
     CHECK(c.facing_fraction == doctest::Approx(0));  // both face +X: one looks away
 }
