@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(duet VERSION 0.1.0 LANGUAGES C CXX)
 
 # duet: two characters dancing together, to the music, on footsteps a person can read.
-# The host (libduet + the duet executable) and its plug-ins; see README.md and ARCHITECTURE.md.
+# The host (libduet + the duet executable) and its plug-ins; see README.md and docs/architecture.md.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -1,4 +1,4 @@
-// generate.h: automatic danceplan generation (thesis 4.1, FORMATS.md "Generation").
+// generate.h: automatic danceplan generation (thesis 4.1, docs/formats.md "Generation").
 //
 // 1. The song gives the beats (their count and times) and the tempo.
 // 2. When the rules have an "Ending" category with a usable combination that fits the song, one

@@ -380,7 +380,7 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
 }
 
 std::vector<ProceduralClip> make_builtin_clips(const ProceduralOptions& o) {
-    // The leader moves of ../shared/fixtures/seed/moves.xml, sizes and overrides resolved
+    // The thesis' leader moves (media/salsa/moves.xml), sizes and overrides resolved
     // (X = DirX * SizeX, Z = DirZ * SizeZ); foot 2 = the pause beat.
     struct Move { const char* name; std::vector<PlannedStep> steps; };
     const std::vector<Move> moves{

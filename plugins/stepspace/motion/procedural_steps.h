@@ -1,7 +1,7 @@
 // procedural_steps.h: the project's own step model, which makes the built-in example steps.
 //
 // From a list of footsteps given as danceplan steps (active foot, X, Z relative to the support
-// foot, Rot in degrees, FORMATS.md) it animates a skeleton with the CMU joint names, hierarchy
+// foot, Rot in degrees, docs/formats.md) it animates a skeleton with the CMU joint names, hierarchy
 // and channel layout as a salsa body, with figures measured on the CMU salsa couples
 // (procedural_steps.cpp, namespace figure): the weight follows the stepping foot with a lag, the
 // knees give the hips a down-up of about 2 cm on every beat (two-bone leg IK, duet/two_bone.h),

@@ -27,7 +27,7 @@ TEST_CASE("the appendix rules load as printed") {
     CHECK(!r.problems[0].error());
 }
 
-TEST_CASE("the appendix moves resolve to the coordinates FORMATS.md works out") {
+TEST_CASE("the appendix moves resolve to the coordinates docs/formats.md works out") {
     REQUIRE_SHARED();
     MoveSet m = moves_file(appendix("moves.xml"));
     CHECK(m.leader_names().size() == 6);

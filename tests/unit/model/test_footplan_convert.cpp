@@ -44,7 +44,7 @@ TEST_CASE("both dancers start in a neutral stance, the partner facing the leader
     CHECK(r.footplan.partner.dancer == "partner");
 }
 
-TEST_CASE("Mambo: relative steps accumulate as FORMATS.md says and return to neutral") {
+TEST_CASE("Mambo: relative steps accumulate as docs/formats.md says and return to neutral") {
     const DancePlan plan = make_plan({{"Mambo", test::mambo(), "Mambo_P", test::mambo_p()}});
     const FootplanResult r = make_footplans(plan, steady(120, 8), {});
     const DancerFootplan& l = r.footplan.leader;

@@ -21,7 +21,7 @@ inline PlanStep step(const char* move, int move_beat, int foot, double x, double
     return s;
 }
 
-// The appendix's Mambo for the leader (FORMATS.md's worked example), a mirrored one for the
+// The appendix's Mambo for the leader (docs/formats.md's worked example), a mirrored one for the
 // partner, `repeats` times 8 beats at 3 beats per second; hands joined (Both) throughout.
 inline DancePlan mambo_plan(int repeats = 1) {
     DancePlan p;

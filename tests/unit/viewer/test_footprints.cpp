@@ -10,7 +10,7 @@
 using namespace duet;
 using namespace duet::viewer;
 
-TEST_CASE("the leader's Mambo lands where FORMATS.md's worked example says") {
+TEST_CASE("the leader's Mambo lands where docs/formats.md's worked example says") {
     DancePlan plan = plans::mambo_plan();
     Footprints f = footprints_of(plan);
     REQUIRE(f.stance.size() == 4);

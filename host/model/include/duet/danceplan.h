@@ -4,7 +4,7 @@
 // danceplan.xml); read by stepspace (footplans), ik (hand states) and the viewer. Data only:
 // the reader, writer and generator live in plugins/danceplan.
 //
-// Conventions (FORMATS.md): a step's x, z are where the active foot lands relative to the
+// Conventions (docs/formats.md): a step's x, z are where the active foot lands relative to the
 // support foot, in the support foot's frame (+x forward, +z right, centimetres), already
 // multiplied out (direction x size); rot is the active foot's yaw relative to the support foot,
 // degrees, (-180, 180]. Each dancer's step is in that dancer's own frame.

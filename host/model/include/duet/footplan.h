@@ -6,7 +6,7 @@
 // Units and frames: placements are in the WORLD, x and z in centimetres on the floor (Y up),
 // yaw in RADIANS about +Y, counter-clockwise seen from above positive, a yaw θ facing
 // (cos θ, 0, -sin θ) — the conventions of duet/motion.h. A foot's own frame has +X forward and
-// +Z to its right (FORMATS.md). Times in seconds from the start of the song.
+// +Z to its right (docs/formats.md). Times in seconds from the start of the song.
 #pragma once
 
 #include <string>

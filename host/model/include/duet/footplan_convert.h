@@ -2,7 +2,7 @@
 //
 // Both dancers start in a neutral stance: feet `stance_width` apart, side by side, the leader
 // centred on the origin facing +X, the partner centred at (distance, 0) facing the leader (-X).
-// Each planned step is relative to the support foot (FORMATS.md): the support foot is where the
+// Each planned step is relative to the support foot (docs/formats.md): the support foot is where the
 // other foot stands, f1 = the support placement composed with (X, Z, Rot), f0 = where the active
 // foot stood. A null step (Foot 2) adds nothing: both feet stay planted. Steps by the same foot
 // in a row all use the other foot as support, which therefore has one long stance.

@@ -1,6 +1,6 @@
 // duet/motion.h: a skeleton and its motion — the vocabulary of stepspace, ik and viewer.
 //
-// Conventions (the same as the BVH files in ../shared/mocap and FORMATS.md):
+// Conventions (those of the CMU BVH conversions duet reads; docs/formats.md):
 //  - World: right-handed, Y up, centimetres, seconds.
 //  - A joint's local rotation is relative to its parent; offsets are in the parent's frame.
 //    World orientation = parent world orientation * local rotation;
