@@ -15,6 +15,15 @@ const char* ik_hand_name(IKHand hand) {
     return "None";
 }
 
+const char* grip_name(Grip grip) {
+    switch (grip) {
+    case Grip::Cup: return "cup";
+    case Grip::Closed: return "closed";
+    case Grip::Palm: break;
+    }
+    return "palm";
+}
+
 bool ik_hand_from_name(std::string_view name, IKHand& hand) {
     for (IKHand h : {IKHand::Both, IKHand::Left, IKHand::Right}) {
         if (same_ignoring_case(name, ik_hand_name(h))) {
