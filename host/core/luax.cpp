@@ -251,6 +251,10 @@ void set_field_bool(lua_State* L, const char* key, bool value) {
     lua_setfield(L, -2, key);
 }
 
+void set_field_measured(lua_State* L, const char* key, double value) {
+    if (std::isfinite(value)) set_field(L, key, value);
+}
+
 void new_module(lua_State* L, const luaL_Reg* functions) {
     lua_newtable(L);
     luaL_setfuncs(L, functions, 0);

@@ -24,30 +24,26 @@ namespace duet::stepspace {
 
 namespace {
 
-void set_measured(lua_State* L, const char* key, double v) {
-    if (std::isfinite(v)) lua::set_field(L, key, v);
-}
-
 void push_figures(lua_State* L, const NaturalnessFigures& f) {
     lua_createtable(L, 0, 24);
-    set_measured(L, "fid_k", f.fid_k);
-    set_measured(L, "fid_g", f.fid_g);
-    set_measured(L, "fid_i", f.fid_i);
-    set_measured(L, "landing_vertical_cm_s", f.landing_vertical_cm_s);
-    set_measured(L, "landing_horizontal_cm_s", f.landing_horizontal_cm_s);
+    lua::set_field_measured(L, "fid_k", f.fid_k);
+    lua::set_field_measured(L, "fid_g", f.fid_g);
+    lua::set_field_measured(L, "fid_i", f.fid_i);
+    lua::set_field_measured(L, "landing_vertical_cm_s", f.landing_vertical_cm_s);
+    lua::set_field_measured(L, "landing_horizontal_cm_s", f.landing_horizontal_cm_s);
     lua::set_field(L, "touchdowns", f.touchdowns);
-    set_measured(L, "hips_range_per_step_cm", f.hips_range_per_step_cm);
-    set_measured(L, "foot_pitch_amp_deg", f.foot_pitch_amp_deg);
-    set_measured(L, "trunk_tilt_forward_deg", f.trunk_tilt_forward_deg);
-    set_measured(L, "trunk_tilt_side_deg", f.trunk_tilt_side_deg);
-    set_measured(L, "elbow_locked_fraction", f.elbow_locked_fraction);
-    set_measured(L, "wrist_speed_cm_s", f.wrist_speed_cm_s);
-    set_measured(L, "copied_snippet_fraction", f.copied_snippet_fraction);
-    set_measured(L, "snippet_distance_median_cm", f.snippet_distance_median_cm);
-    set_measured(L, "mirror_rms_cm", f.mirror_rms_cm);
-    set_measured(L, "hips_accel_p99_cm_s2", f.hips_accel_p99_cm_s2);
-    set_measured(L, "accel_spike_fraction", f.accel_spike_fraction);
-    set_measured(L, "hip_distance_std_cm", f.hip_distance_std_cm);
+    lua::set_field_measured(L, "hips_range_per_step_cm", f.hips_range_per_step_cm);
+    lua::set_field_measured(L, "foot_pitch_amp_deg", f.foot_pitch_amp_deg);
+    lua::set_field_measured(L, "trunk_tilt_forward_deg", f.trunk_tilt_forward_deg);
+    lua::set_field_measured(L, "trunk_tilt_side_deg", f.trunk_tilt_side_deg);
+    lua::set_field_measured(L, "elbow_locked_fraction", f.elbow_locked_fraction);
+    lua::set_field_measured(L, "wrist_speed_cm_s", f.wrist_speed_cm_s);
+    lua::set_field_measured(L, "copied_snippet_fraction", f.copied_snippet_fraction);
+    lua::set_field_measured(L, "snippet_distance_median_cm", f.snippet_distance_median_cm);
+    lua::set_field_measured(L, "mirror_rms_cm", f.mirror_rms_cm);
+    lua::set_field_measured(L, "hips_accel_p99_cm_s2", f.hips_accel_p99_cm_s2);
+    lua::set_field_measured(L, "accel_spike_fraction", f.accel_spike_fraction);
+    lua::set_field_measured(L, "hip_distance_std_cm", f.hip_distance_std_cm);
     lua::set_field(L, "windows", f.windows);
     lua::set_field(L, "frames", f.frames);
 }

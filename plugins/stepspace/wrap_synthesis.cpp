@@ -23,30 +23,26 @@ namespace duet::stepspace {
 
 namespace {
 
-void set_measured(lua_State* L, const char* key, double v) {
-    if (std::isfinite(v)) lua::set_field(L, key, v);
-}
-
 void push_dancer(lua_State* L, const DancerEvaluation& e) {
     lua_createtable(L, 0, 20);
     lua::set_field(L, "steps", e.steps);
-    set_measured(L, "placement_mean_cm", e.placement_mean_cm);
-    set_measured(L, "placement_max_cm", e.placement_max_cm);
-    set_measured(L, "heading_error_mean_deg", e.heading_error_mean_deg);
-    set_measured(L, "heading_error_max_deg", e.heading_error_max_deg);
+    lua::set_field_measured(L, "placement_mean_cm", e.placement_mean_cm);
+    lua::set_field_measured(L, "placement_max_cm", e.placement_max_cm);
+    lua::set_field_measured(L, "heading_error_mean_deg", e.heading_error_mean_deg);
+    lua::set_field_measured(L, "heading_error_max_deg", e.heading_error_max_deg);
     lua::set_field(L, "touchdowns_found", e.touchdowns_found);
     lua::set_field(L, "touchdowns_within_frame", e.touchdowns_within_frame);
-    set_measured(L, "timing_mean_ms", e.timing_mean_ms);
-    set_measured(L, "timing_max_ms", e.timing_max_ms);
+    lua::set_field_measured(L, "timing_mean_ms", e.timing_mean_ms);
+    lua::set_field_measured(L, "timing_max_ms", e.timing_max_ms);
     lua::set_field(L, "stances", e.stances);
-    set_measured(L, "slide_mean_cm", e.slide_mean_cm);
-    set_measured(L, "slide_max_cm", e.slide_max_cm);
-    set_measured(L, "contact_to_beat_mean_ms", e.contact_to_beat_mean_ms);
-    set_measured(L, "contact_to_beat_median_ms", e.contact_to_beat_median_ms);
+    lua::set_field_measured(L, "slide_mean_cm", e.slide_mean_cm);
+    lua::set_field_measured(L, "slide_max_cm", e.slide_max_cm);
+    lua::set_field_measured(L, "contact_to_beat_mean_ms", e.contact_to_beat_mean_ms);
+    lua::set_field_measured(L, "contact_to_beat_median_ms", e.contact_to_beat_median_ms);
     lua::set_field(L, "root_drift_cm", e.root_drift_cm);
     lua::set_field(L, "root_wander_cm", e.root_wander_cm);
     lua::set_field(L, "heading_drift_deg", e.heading_drift_deg);
-    set_measured(L, "frame_ms", e.frame_time * 1000);
+    lua::set_field_measured(L, "frame_ms", e.frame_time * 1000);
     lua_createtable(L, int(e.timing_ms.size()), 0);
     for (size_t i = 0; i < e.timing_ms.size(); ++i) {
         if (std::isfinite(e.timing_ms[i])) lua_pushnumber(L, e.timing_ms[i]);
@@ -147,13 +143,13 @@ int w_evaluate(lua_State* L) {
             const CoupleEvaluation c = evaluate_couple(*leader, *partner);
             push_dancer(L, combine(el, ep));
             lua::set_field(L, "frames", c.frames);
-            set_measured(L, "trunk_min_cm", c.trunk_min_cm);
-            set_measured(L, "legs_min_cm", c.legs_min_cm);
-            set_measured(L, "hip_median_cm", c.hip_median_cm);
-            set_measured(L, "hip_p5_cm", c.hip_p5_cm);
-            set_measured(L, "hip_min_cm", c.hip_min_cm);
-            set_measured(L, "hip_max_cm", c.hip_max_cm);
-            set_measured(L, "facing_fraction", c.facing_fraction);
+            lua::set_field_measured(L, "trunk_min_cm", c.trunk_min_cm);
+            lua::set_field_measured(L, "legs_min_cm", c.legs_min_cm);
+            lua::set_field_measured(L, "hip_median_cm", c.hip_median_cm);
+            lua::set_field_measured(L, "hip_p5_cm", c.hip_p5_cm);
+            lua::set_field_measured(L, "hip_min_cm", c.hip_min_cm);
+            lua::set_field_measured(L, "hip_max_cm", c.hip_max_cm);
+            lua::set_field_measured(L, "facing_fraction", c.facing_fraction);
             lua_setfield(L, -2, "couple");
         }
         return 1;

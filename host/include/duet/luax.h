@@ -144,6 +144,8 @@ void set_field(lua_State* L, const char* key, int value);
 void set_field(lua_State* L, const char* key, const std::string& value);
 void set_field(lua_State* L, const char* key, const char* value);
 void set_field_bool(lua_State* L, const char* key, bool value);
+// Sets t[key] = value only when it is finite: a figure that could not be measured (NaN) is absent.
+void set_field_measured(lua_State* L, const char* key, double value);
 
 // Registers `functions` as a new module table and pushes it (luaL_newlib with a guard
 // against a nil table).
