@@ -8,6 +8,10 @@ set_tests_properties(e2e.out_of_tree_plugin PROPERTIES LABELS no-sanitizer)
 add_test(NAME e2e.main_job
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/main_job.sh $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR} ${DUET_SHARED_DIR})
 set_tests_properties(e2e.main_job PROPERTIES LABELS "no-sanitizer;long" TIMEOUT 1500)
+# The main job on the CMU clips: skipped (77) when ../shared/mocap is absent.
+add_test(NAME e2e.main_job_mocap
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/main_job.sh $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR} ${DUET_SHARED_DIR} mocap)
+set_tests_properties(e2e.main_job_mocap PROPERTIES LABELS "no-sanitizer;long" TIMEOUT 900 SKIP_RETURN_CODE 77)
 
 # The main job's outputs byte for byte against tests/e2e/golden.sha256 (seeds 3, 7 and 11): with
 # the built-in steps, and with the CMU clips (skipped when ../shared/mocap is absent).

@@ -1,15 +1,31 @@
 #!/usr/bin/env bash
 # The main job end to end, headless, on the default media (and on the CMU clips when
 # ../shared/mocap is there): outputs, their checks, determinism, and the usage errors.
-#   main_job.sh DUET_EXE SOURCE_DIR [SHARED_DIR]
+#   main_job.sh DUET_EXE SOURCE_DIR [SHARED_DIR] [mocap]
+# With "mocap" only the run on the CMU clips (part 4), which exits 77 (skipped) without them; it is
+# the test e2e.main_job_mocap, so a missing ../shared/mocap never passes as part of e2e.main_job.
 set -euo pipefail
 duet=$1
 src=$2
 shared=${3:-}
+mode=${4:-}
 cd "$src"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "main job: $*" >&2; exit 1; }
+
+# 4. The real salsa examples, when the CMU clips are there.
+if [ "$mode" = mocap ]; then
+  if [ -z "$shared" ] || [ ! -d "$shared/mocap" ]; then
+    echo "main job: skipped: ../shared/mocap is absent (the CMU clips)"
+    exit 77
+  fi
+  "$duet" scripts/salsa.lua --out "$tmp/m" --mocap "$shared/mocap" --no-video > "$tmp/m.log" 2>&1 || { cat "$tmp/m.log"; fail "--mocap run failed"; }
+  grep -q "all goals met" "$tmp/m.log" || { cat "$tmp/m.log"; fail "goals missed with --mocap"; }
+  "$duet" tests/e2e/main_job_check.lua "$tmp/m" media/songs/salsa.mid --mocap
+  echo "main job (mocap): ok"
+  exit 0
+fi
 
 # 1. The full job with the video.
 "$duet" scripts/salsa.lua --out "$tmp/a" --seed 7 > "$tmp/a.log" 2>&1 || { cat "$tmp/a.log"; fail "the main job failed"; }
@@ -90,12 +106,4 @@ set -e
 grep -q "stack traceback" "$tmp/u-debug.log" || fail "DUET_LOG=debug: no traceback: $(cat "$tmp/u-debug.log")"
 grep -q "stack traceback" "$tmp/u-rules-typo.log" && fail "a traceback without DUET_LOG=debug"
 
-# 4. The real salsa examples, when the CMU clips are there.
-if [ -n "$shared" ] && [ -d "$shared/mocap" ]; then
-  "$duet" scripts/salsa.lua --out "$tmp/m" --mocap "$shared/mocap" --no-video > "$tmp/m.log" 2>&1 || { cat "$tmp/m.log"; fail "--mocap run failed"; }
-  grep -q "all goals met" "$tmp/m.log" || { cat "$tmp/m.log"; fail "goals missed with --mocap"; }
-  "$duet" tests/e2e/main_job_check.lua "$tmp/m" media/songs/salsa.mid --mocap
-else
-  echo "main job: skipped the --mocap run: ../shared/mocap is absent"
-fi
 echo "main job: ok"

@@ -21,24 +21,7 @@ assert(not ok and contains(err, "duet.Motion"), err)
 ok, err = pcall(viewer.render, {leader = leader, frames = dir .. "/f", size = {10}})
 assert(not ok and contains(err, "size"), err)
 
--- The chart needs a plan: the danceplan plug-in reads the thesis' appendix plan when present.
-local have_dp, danceplan = pcall(require, "danceplan")
-local fixture = "../shared/fixtures/seed/danceplan.xml"
-local f = io.open(fixture, "rb")
-if have_dp and f then
-  f:close()
-  local plan = danceplan.load(fixture)
-  local n = viewer.chart(plan, dir .. "/plan.svg")
-  local svg = read(dir .. "/plan.svg")
-  local steps = select(2, svg:gsub('class="step"', ""))
-  assert(n > 0 and steps == n, ("chart: %d footprints, %d in the SVG"):format(n, steps))
-  assert(viewer.chart(plan, dir .. "/plan.png") == n)
-  assert(read(dir .. "/plan.png"):sub(2, 4) == "PNG")
-  ok, err = pcall(viewer.chart, plan, dir .. "/plan.pdf")
-  assert(not ok and contains(err, ".svg, .png"), err)
-else
-  print("viewer_basic: chart part skipped (no danceplan plug-in or no ../shared fixture)")
-end
+-- The chart: tests/lua/viewer_chart.lua (it needs the danceplan plug-in).
 
 -- Rendering needs an OpenGL context (EGL surfaceless or an X server): skip without one.
 ok, err = pcall(viewer.snapshot, {leader = leader, partner = partner, time = 0.5, path = dir .. "/snap.png", size = {320, 180}})

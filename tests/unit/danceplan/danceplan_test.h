@@ -32,11 +32,5 @@ inline std::string appendix(const std::string& name) {
 
 } // namespace dptest
 
-// Skips the rest of a test case when ../shared is absent.
-#define REQUIRE_SHARED()                                                                 \
-    do {                                                                                 \
-        if (duet::test::shared_dir().empty()) {                                          \
-            MESSAGE("skipped: ../shared (the appendix fixtures) is absent");             \
-            return;                                                                      \
-        }                                                                                \
-    } while (0)
+// Only in cases of the suite needs_appendix (tests/unit/test_support.h): exits 77 (skipped).
+#define REQUIRE_SHARED() ((void)duet::test::require_shared("fixtures/seed"))

@@ -7,7 +7,7 @@ using namespace duet;
 using namespace duet::danceplan;
 using namespace dptest;
 
-TEST_CASE("the appendix rules load as printed") {
+TEST_CASE("the appendix rules load as printed" * doctest::test_suite("needs_appendix")) {
     REQUIRE_SHARED();
     Rules r = rules_file(appendix("rules.xml"));
     CHECK(r.names() == std::vector<std::string>{"Mambo", "Rumba", "Cumbia", "Diagonal", "Pasito", "TurnRight"});
@@ -27,7 +27,7 @@ TEST_CASE("the appendix rules load as printed") {
     CHECK(!r.problems[0].error());
 }
 
-TEST_CASE("the appendix moves resolve to the coordinates FORMATS.md works out") {
+TEST_CASE("the appendix moves resolve to the coordinates FORMATS.md works out" * doctest::test_suite("needs_appendix")) {
     REQUIRE_SHARED();
     MoveSet m = moves_file(appendix("moves.xml"));
     CHECK(m.leader_names().size() == 6);
@@ -52,7 +52,7 @@ TEST_CASE("the appendix moves resolve to the coordinates FORMATS.md works out") 
     CHECK(m.leader("Mambo_P") == nullptr);
 }
 
-TEST_CASE("lint on the appendix files: the RightTurn slip, the counts, the missing edge") {
+TEST_CASE("lint on the appendix files: the RightTurn slip, the counts, the missing edge" * doctest::test_suite("needs_appendix")) {
     REQUIRE_SHARED();
     Rules r = rules_file(appendix("rules.xml"));
     MoveSet m = moves_file(appendix("moves.xml"));
@@ -75,7 +75,7 @@ TEST_CASE("lint on the appendix files: the RightTurn slip, the counts, the missi
     CHECK(model.ending == 3);
 }
 
-TEST_CASE("the appendix plan loads unchanged and saves back byte for byte") {
+TEST_CASE("the appendix plan loads unchanged and saves back byte for byte" * doctest::test_suite("needs_appendix")) {
     REQUIRE_SHARED();
     std::string bytes = read_file(appendix("danceplan.xml"));
     DancePlan p = load_plan(bytes, "danceplan.xml");

@@ -159,7 +159,7 @@ TEST_CASE("generation refuses rules with errors and lists them all") {
     CHECK(error_of([&] { generate(Song{}, r, m, o); }) == "generate: the song  has no beats (expected a song with a beat grid)");
 }
 
-TEST_CASE("a combination naming an unknown move is skipped with a warning (the appendix rules)") {
+TEST_CASE("a combination naming an unknown move is skipped with a warning (the appendix rules)" * doctest::test_suite("needs_appendix")) {
     REQUIRE_SHARED();
     Rules r = rules_file(appendix("rules.xml"));
     MoveSet m = moves_file(appendix("moves.xml"));

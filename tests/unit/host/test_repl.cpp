@@ -177,7 +177,7 @@ TEST_CASE("Ctrl-C interrupts a running chunk and the REPL goes on") {
     CHECK(t.exit_status() == 0);
 }
 
-TEST_CASE("Ctrl-C interrupts a long C++ call (viewer.render's frames) once, and the REPL goes on") {
+TEST_CASE("Ctrl-C interrupts a long C++ call (viewer.render's frames) once, and the REPL goes on" * doctest::test_suite("needs_gl")) {
     if (!std::getenv("DUET_EXE")) {
         MESSAGE("DUET_EXE is not set: run through ctest");
         return;
@@ -193,10 +193,7 @@ TEST_CASE("Ctrl-C interrupts a long C++ call (viewer.render's frames) once, and 
     t.send("\x03");
     REQUIRE(t.wait_for("render:\t"));  // the output, not the echo of the line
     REQUIRE(t.wait_for("\r\n"));
-    if (t.output().find("cannot create an OpenGL") != std::string::npos) {
-        MESSAGE("no OpenGL context: skipped");
-        return;
-    }
+    if (t.output().find("cannot create an OpenGL") != std::string::npos) duet::test::skip("no OpenGL context");
     CHECK(t.output().find("render:\tfalse\tinterrupted!") != std::string::npos);  // from the frame loop, caught by the pcall
     REQUIRE(t.wait_for("> "));
     t.send("return 'after'\n");  // no second "interrupted!" from the Lua hook

@@ -143,12 +143,8 @@ TEST_CASE("BVH: truncating a valid file anywhere never crashes") {
     CHECK_THROWS_AS(parse_bvh("", "empty.bvh"), Error);
 }
 
-TEST_CASE("BVH: every file in ../shared/mocap loads and round-trips to 1e-4 cm") {
-    const std::string shared = test::shared_dir();
-    if (shared.empty() || !fs::exists(shared + "/mocap")) {
-        MESSAGE("skipped: ../shared/mocap is absent");
-        return;
-    }
+TEST_CASE("BVH: every file in ../shared/mocap loads and round-trips to 1e-4 cm" * doctest::test_suite("needs_mocap")) {
+    const std::string shared = test::require_shared("mocap");
     int files = 0;
     for (const auto& e : fs::directory_iterator(shared + "/mocap")) {
         if (e.path().extension() != ".bvh") continue;
@@ -163,11 +159,8 @@ TEST_CASE("BVH: every file in ../shared/mocap loads and round-trips to 1e-4 cm")
     CHECK(files >= 18);
 }
 
-TEST_CASE("BVH: a file we write imports into Blender (where blender is installed)") {
-    if (std::system("command -v blender > /dev/null 2>&1") != 0) {
-        MESSAGE("skipped: blender is not installed");
-        return;
-    }
+TEST_CASE("BVH: a file we write imports into Blender (where blender is installed)" * doctest::test_suite("needs_blender")) {
+    if (std::system("command -v blender > /dev/null 2>&1") != 0) test::skip("blender is not installed");
     const std::string dir = test::temp_dir("blender");
     const std::string path = dir + "/mambo.bvh";
     write_bvh(path, make_builtin_clips()[0].motion);

@@ -45,6 +45,7 @@ const std::vector<FuzzEntry>& fuzz_entries() {
 }
 ]=] @ONLY)
 
-duet_add_test(reliability_tests SOURCES ${reliability_sources} ${entries} LIBS ${reliability_libs})
+duet_add_test(reliability_tests SOURCES ${reliability_sources} ${entries} LIBS ${reliability_libs}
+  NEEDS crash_files)
 target_include_directories(reliability_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(reliability_tests PRIVATE ${reliability_definitions})

@@ -60,7 +60,9 @@ void enter_source_dir() { REQUIRE(::chdir(duet::test::source_dir().c_str()) == 0
 
 } // namespace
 
-TEST_CASE("every crash file replays through its fuzz entry without failing") {
+// The suite needs_crash_files (its own ctest test, tests/unit/test_support.h): with nothing in
+// tests/fixtures/crash to replay it is reported skipped, not passed.
+TEST_CASE("every crash file replays through its fuzz entry without failing" * doctest::test_suite("needs_crash_files")) {
     enter_source_dir();
     const fs::path crash_root = "tests/fixtures/crash";
     int replayed = 0;
@@ -82,6 +84,7 @@ TEST_CASE("every crash file replays through its fuzz entry without failing") {
             }
         }
     }
+    if (replayed == 0) duet::test::skip("tests/fixtures/crash holds no crash file to replay (tests/fuzz/run.sh puts them there)");
     MESSAGE(replayed, " crash files replayed");
 }
 

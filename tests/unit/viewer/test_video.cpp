@@ -75,16 +75,11 @@ TEST_CASE("render writes duration x fps numbered PNG frames of the asked size") 
     CHECK(frame_count(90.0, 30) == 2700);
 }
 
-TEST_CASE("the video holds one video and one audio stream, both of the song's length") {
+TEST_CASE("the video holds one video and one audio stream, both of the song's length" * doctest::test_suite("needs_ffmpeg")) {
     require_context();
-    if (run_program("ffprobe", {"-version"}) != 0 || run_program("ffmpeg", {"-version"}) != 0) {
-        MESSAGE("SKIPPED: ffmpeg/ffprobe not installed (Debian's ffmpeg)");
-        return;
-    }
-    if (default_soundfont().empty()) {
-        MESSAGE("SKIPPED: no soundfont (Debian's fluid-soundfont-gm)");
-        return;
-    }
+    if (run_program("ffprobe", {"-version"}) != 0 || run_program("ffmpeg", {"-version"}) != 0)
+        duet::test::skip("ffmpeg/ffprobe not installed (Debian's ffmpeg)");
+    if (default_soundfont().empty()) duet::test::skip("no soundfont (Debian's fluid-soundfont-gm)");
     std::string dir = duet::test::temp_dir("viewer-video");
     auto song = std::make_shared<Song>(plans::steady_song(4, 120));
     song->path = dir + "/song.mid";

@@ -4,4 +4,5 @@ target_include_directories(duet_audio_test_support PUBLIC ${CMAKE_CURRENT_SOURCE
 
 duet_add_test(audio_tests
   SOURCES test_fft.cpp test_decode.cpp test_tracker_synthetic.cpp test_tracker_rendered.cpp
-  LIBS duet_audio_core duet_audio_test_support)
+  LIBS duet_audio_core duet_audio_test_support
+  NEEDS fluidsynth fluidsynth_songs)

@@ -81,11 +81,11 @@ Result track_and_score(const std::string& wav, const Truth& truth, const duet::A
     return r;
 }
 
-bool skip_without_fluidsynth() {
+// Every case here renders with fluidsynth: they are the suites needs_fluidsynth (and
+// needs_fluidsynth_songs for the shared songs), so a missing fluidsynth is a skip (test_support.h).
+void require_fluidsynth() {
     std::string missing = duet::test::fluidsynth_missing();
-    if (missing.empty()) return false;
-    MESSAGE("skipped: ", missing);
-    return true;
+    if (!missing.empty()) duet::test::skip(missing);
 }
 
 Result generated(const std::vector<double>& bpm, const std::string& style, const std::string& name,
@@ -103,8 +103,8 @@ Result generated(const std::vector<double>& bpm, const std::string& style, const
 
 } // namespace
 
-TEST_CASE("rendered salsa at constant tempo: 160, 180, 200 bpm") {
-    if (skip_without_fluidsynth()) return;
+TEST_CASE("rendered salsa at constant tempo: 160, 180, 200 bpm" * doctest::test_suite("needs_fluidsynth")) {
+    require_fluidsynth();
     for (double bpm : {160.0, 180.0, 200.0}) {
         auto r = generated(duet::test::constant_tempo(bpm, 96), "salsa", "salsa_" + std::to_string(int(bpm)));
         CHECK(r.song.bpm() == doctest::Approx(bpm).epsilon(0.02));
@@ -112,40 +112,36 @@ TEST_CASE("rendered salsa at constant tempo: 160, 180, 200 bpm") {
     }
 }
 
-TEST_CASE("rendered salsa with a tempo jump 176 -> 192") {
-    if (skip_without_fluidsynth()) return;
+TEST_CASE("rendered salsa with a tempo jump 176 -> 192" * doctest::test_suite("needs_fluidsynth")) {
+    require_fluidsynth();
     auto r = generated(duet::test::tempo_jump(176, 192, 64, 64), "salsa", "jump");
     CHECK(r.song.tempo_map.size() >= 2);
     CHECK(r.song.bpm() == doctest::Approx(176).epsilon(0.02));
     CHECK(r.song.tempo_map.back().bpm == doctest::Approx(192).epsilon(0.02));
 }
 
-TEST_CASE("rendered salsa on a tempo ramp 160 -> 200") {
-    if (skip_without_fluidsynth()) return;
+TEST_CASE("rendered salsa on a tempo ramp 160 -> 200" * doctest::test_suite("needs_fluidsynth")) {
+    require_fluidsynth();
     auto r = generated(duet::test::tempo_ramp(160, 200, 128), "salsa", "ramp");
     CHECK(r.song.tempo_map.size() >= 3);
 }
 
-TEST_CASE("rendered waltz in 3/4 at 180 bpm") {
-    if (skip_without_fluidsynth()) return;
+TEST_CASE("rendered waltz in 3/4 at 180 bpm" * doctest::test_suite("needs_fluidsynth")) {
+    require_fluidsynth();
     auto r = generated(duet::test::constant_tempo(180, 96), "waltz", "waltz");
     CHECK(r.song.meters.at(0).numerator == 3);
     CHECK(r.song.downbeats_known);  // the bass on "one" shows it; check_downbeats verified the numbers
 }
 
-TEST_CASE("rendered sparse salsa: no bell or guiro on the beats, only clave, congas, tumbao, montuno") {
-    if (skip_without_fluidsynth()) return;
+TEST_CASE("rendered sparse salsa: no bell or guiro on the beats, only clave, congas, tumbao, montuno" * doctest::test_suite("needs_fluidsynth")) {
+    require_fluidsynth();
     auto r = generated(duet::test::constant_tempo(180, 96), "salsa_sparse", "sparse");
     CHECK(r.song.bpm() == doctest::Approx(180).epsilon(0.02));
 }
 
-TEST_CASE("the shared MMA songs against their truth files") {
-    if (skip_without_fluidsynth()) return;
-    const std::string shared = duet::test::shared_dir();
-    if (shared.empty()) {
-        MESSAGE("skipped: ../shared is absent");
-        return;
-    }
+TEST_CASE("the shared MMA songs against their truth files" * doctest::test_suite("needs_fluidsynth_songs")) {
+    require_fluidsynth();
+    const std::string shared = duet::test::require_shared("songs");
     struct Case { const char* name; double min_bpm, max_bpm; int meter; };
     for (Case c : {Case{"salsa_180", 150, 220, 4}, Case{"chacha_124", 100, 140, 4},
                    Case{"latinwaltz_3_4", 130, 200, 3}}) {

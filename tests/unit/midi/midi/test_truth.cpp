@@ -65,12 +65,8 @@ void check_song(const fs::path& truth_path) {
 
 } // namespace
 
-TEST_CASE("every song in ../shared/songs matches its truth file") {
-    std::string shared = duet::test::shared_dir();
-    if (shared.empty() || !fs::exists(shared + "/songs")) {
-        MESSAGE("../shared/songs is absent: skipping the truth-file comparison");
-        return;
-    }
+TEST_CASE("every song in ../shared/songs matches its truth file" * doctest::test_suite("needs_songs")) {
+    std::string shared = duet::test::require_shared("songs");
     int checked = 0;
     for (const auto& entry : fs::directory_iterator(shared + "/songs")) {
         std::string name = entry.path().filename().string();

@@ -81,12 +81,8 @@ TEST_CASE("two_mode_threshold splits two clusters") {
     CHECK(t < 20);
 }
 
-TEST_CASE("contacts on the CMU salsa clips: rate per foot, duration, against a speed-excursion count") {
-    const std::string shared = test::shared_dir();
-    if (shared.empty() || !fs::exists(shared + "/mocap/cmu_60_01_salsa_leader.bvh")) {
-        MESSAGE("skipped: ../shared/mocap is absent");
-        return;
-    }
+TEST_CASE("contacts on the CMU salsa clips: rate per foot, duration, against a speed-excursion count" * doctest::test_suite("needs_mocap")) {
+    const std::string shared = test::require_shared("mocap/cmu_60_01_salsa_leader.bvh");
     for (const auto& e : fs::directory_iterator(shared + "/mocap")) {
         const std::string name = e.path().filename().string();
         if (name.find("salsa") == std::string::npos) continue;

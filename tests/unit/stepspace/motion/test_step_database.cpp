@@ -94,12 +94,8 @@ TEST_CASE("database: the built-in set loads from media/steps") {
     CHECK(db.size() >= 70);
 }
 
-TEST_CASE("database from the CMU salsa clips: step-parameter ranges") {
-    const std::string shared = test::shared_dir();
-    if (shared.empty() || !fs::exists(shared + "/mocap/cmu_60_01_salsa_leader.bvh")) {
-        MESSAGE("skipped: ../shared/mocap is absent");
-        return;
-    }
+TEST_CASE("database from the CMU salsa clips: step-parameter ranges" * doctest::test_suite("needs_mocap")) {
+    const std::string shared = test::require_shared("mocap/cmu_60_01_salsa_leader.bvh");
     std::vector<std::string> paths;
     for (int i = 1; i <= 8; ++i) {
         char name[64];

@@ -331,13 +331,8 @@ TEST_CASE("motions: roles found by CMU name, missing joints and short motions re
     CHECK_THROWS_WITH_AS(measure_naturalness(couple, std::vector<Couple>{}), doctest::Contains("reference set is empty"), Error);
 }
 
-TEST_CASE("the CMU salsa couples: real vs real, and the time of a 3-minute duet") {
-    const std::string shared = test::shared_dir();
-    const std::string dir = shared + "/mocap/";
-    if (shared.empty() || !std::filesystem::exists(dir + "cmu_60_08_salsa_leader.bvh")) {
-        MESSAGE("skipped: ../shared/mocap (the CMU salsa clips) is absent");
-        return;
-    }
+TEST_CASE("the CMU salsa couples: real vs real, and the time of a 3-minute duet" * doctest::test_suite("needs_mocap")) {
+    const std::string dir = test::require_shared("mocap/cmu_60_08_salsa_leader.bvh") + "/mocap/";
     std::vector<Motion> clips;
     for (int i = 1; i <= 8; ++i) {
         const std::string nn = (i < 10 ? "0" : "") + std::to_string(i);

@@ -144,13 +144,8 @@ TEST_CASE("bad synthesis options are refused") {
     CHECK_THROWS_WITH_AS(synthesize(fr.footplan.leader, StepDatabase{}), doctest::Contains("empty"), Error);
 }
 
-TEST_CASE("synthesis with the CMU salsa clips, leader clips for the leader and follower clips for the partner") {
-    const std::string shared = test::shared_dir();
-    const std::string dir = shared + "/mocap/";
-    if (shared.empty() || !std::filesystem::exists(dir + "cmu_60_01_salsa_leader.bvh")) {
-        MESSAGE("skipped: ../shared/mocap (the CMU salsa clips) is absent");
-        return;
-    }
+TEST_CASE("synthesis with the CMU salsa clips, leader clips for the leader and follower clips for the partner" * doctest::test_suite("needs_mocap")) {
+    const std::string dir = test::require_shared("mocap/cmu_60_01_salsa_leader.bvh") + "/mocap/";
     const StepDatabase db = StepDatabase::from_files({dir + "cmu_60_02_salsa_leader.bvh", dir + "cmu_60_03_salsa_leader.bvh",
                                                       dir + "cmu_61_02_salsa_follower.bvh", dir + "cmu_61_03_salsa_follower.bvh"});
     const Job job = make_job(64, 3);
