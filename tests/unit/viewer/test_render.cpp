@@ -37,6 +37,10 @@ const uint8_t* px(const Image& img, glm::ivec2 p) {
 
 bool bluish(const uint8_t* p) { return p[2] > p[0] + 60 && p[2] > p[1] + 30; }
 bool reddish(const uint8_t* p) { return p[0] > p[2] + 60 && p[0] > p[1] + 40; }
+// The reference bounds (see the reference image case).
+constexpr double kMeanBound = 0.015;
+constexpr int kPixelBound = 10;
+
 bool greyish(const uint8_t* p) { return std::abs(p[0] - p[2]) < 16 && std::abs(p[0] - p[1]) < 16 && p[0] > 60; }
 
 } // namespace
@@ -87,6 +91,30 @@ TEST_CASE("the current footprints appear in their dancer's colour on the floor")
     CHECK(greyish(px(bare, project(cam, {float(leader->x) - 8, 0, float(leader->z)}, o.width, o.height))));
 }
 
+// Pixels of `a` that differ from `b` by more than `threshold` in some colour channel.
+int pixels_differing(const Image& a, const Image& b, int threshold) {
+    REQUIRE(a.width == b.width);
+    REQUIRE(a.height == b.height);
+    int n = 0;
+    for (size_t i = 0; i + 3 < a.rgba.size(); i += 4)
+        for (size_t k = 0; k < 3; ++k)
+            if (std::abs(int(a.rgba[i + k]) - int(b.rgba[i + k])) > threshold) {
+                ++n;
+                break;
+            }
+    return n;
+}
+
+// The reference image tests/unit/viewer/reference/couple_front_320x180.png is committed and a
+// normal run only reads it: a missing reference is a failure. To change it on purpose (after a
+// deliberate change to the look), a developer runs
+//   DUET_UPDATE_REFERENCE=1 tests/unit/viewer/run_headless.sh build/tests/viewer_gl_tests -tc='a reference*'
+// which writes the file and then fails, so that an update run never passes; look at the new image,
+// rerun without the variable and commit it.
+// The bounds: on llvmpipe (Mesa, as in CI) the render matches its reference exactly (mean 0,
+// 0 pixels). Measured with scratch edits of plugins/viewer/scene.cpp (tests/mutation/mutations.txt):
+// arms 1 cm thinner (forearm radius 3.8 -> 2.8, upper arm 4.6 -> 3.4) give 0.073 and 87 pixels, no head 0.037 and 66, no shadows 0.044 and
+// 19; each fails both bounds or the mean one. The slack is for another driver's edge anti-aliasing.
 TEST_CASE("a reference image matches within a tolerance") {
     require_context();
     Couple c = still_couple();
@@ -96,21 +124,24 @@ TEST_CASE("a reference image matches within a tolerance") {
     o.samples = 4;
     Image img = snapshot(c, 0.5, o);
     std::string ref = duet::test::source_dir() + "/tests/unit/viewer/reference/couple_front_320x180.png";
-    if (std::getenv("DUET_UPDATE_REFERENCE") || !std::filesystem::exists(ref)) {
-        std::filesystem::create_directories(std::filesystem::path(ref).parent_path());
+    if (std::getenv("DUET_UPDATE_REFERENCE")) {
         write_file_atomic(ref, encode_png(img, 9));
-        MESSAGE("wrote the reference image " << ref);
+        FAIL("DUET_UPDATE_REFERENCE: wrote " << ref << "; check it, then rerun without the variable");
     }
+    REQUIRE_MESSAGE(std::filesystem::exists(ref), ref << " is missing: it is committed, never written by a test run");
     Image want = decode_png(read_file(ref), ref);
     double diff = mean_abs_difference(img, want);
-    MESSAGE("mean absolute difference from the reference: " << diff);
-    CHECK(diff < 2.0);
+    int differing = pixels_differing(img, want, 40);
+    MESSAGE("mean absolute difference from the reference: " << diff << ", " << differing << " pixels off by > 40");
+    CHECK(diff < kMeanBound);
+    CHECK(differing < kPixelBound);
     // And the comparison can fail: the same scene a beat later differs.
     Image later = snapshot(c, 1.2, o);
     CHECK(mean_abs_difference(later, want) > 0.05);
 }
 
-TEST_CASE("EGL and a hidden GLFW window under Xvfb draw the same picture") {
+// Both kinds of context must exist: the suite needs_egl_glfw (tests/unit/test_support.h).
+TEST_CASE("EGL and a hidden GLFW window under Xvfb draw the same picture" * doctest::test_suite("needs_egl_glfw")) {
     require_context();
     Couple c = still_couple();
     RenderOptions o = small(CameraPreset::Follow, true);
@@ -119,15 +150,13 @@ TEST_CASE("EGL and a hidden GLFW window under Xvfb draw the same picture") {
     try {
         egl = snapshot(c, 0.3, o);
     } catch (const Error& e) {
-        MESSAGE("no EGL context here: " << e.what());
-        return;
+        duet::test::skip(std::string("no EGL context here: ") + e.what());
     }
     o.context = "glfw";
     try {
         glfw = snapshot(c, 0.3, o);
     } catch (const Error& e) {
-        MESSAGE("no GLFW context here (no X server?): " << e.what());
-        return;
+        duet::test::skip(std::string("no GLFW context here (no X server?): ") + e.what());
     }
     CHECK(mean_abs_difference(egl, glfw) < 1.0);
 }
