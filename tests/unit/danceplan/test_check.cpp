@@ -40,3 +40,59 @@ TEST_CASE("check finds edits that leave the rules") {
     REQUIRE(problems.size() == 1);
     CHECK(!problems[0].error());
 }
+
+// The partner steps are compared with the moves file one field at a time (check.cpp, compare() and
+// partner()): each field changed alone is an error naming the partner, at that beat.
+TEST_CASE("check refuses a partner step whose X, Z, IK or MoveBeat leaves the moves file") {
+    Rules r = rules_file(source_file("media/salsa/rules.xml"));
+    MoveSet m = moves_file(source_file("media/salsa/moves.xml"));
+    GenerateOptions o;
+    o.seed = 9;
+    DancePlan p = generate(steady_song(180, 200), r, m, o);
+    p.source = "p.xml";
+    REQUIRE(check_plan(p, r, m).empty());
+    REQUIRE(p.beats[2].partner);
+
+    auto only_partner_error_at_beat_3 = [&](const DancePlan& bad, const std::string& what) {
+        auto problems = check_plan(bad, r, m);
+        INFO(what);
+        REQUIRE(!problems.empty());
+        CHECK(problems[0].error());
+        CHECK(problems[0].message.find("p.xml: beat 3: partner ") == 0);
+        CHECK(problems[0].message.find(what) != std::string::npos);
+    };
+    DancePlan x = p;
+    x.beats[2].partner->x += 7;
+    only_partner_error_at_beat_3(x, "X=" + format_number(x.beats[2].partner->x));
+    DancePlan z = p;
+    z.beats[2].partner->z -= 5;
+    only_partner_error_at_beat_3(z, "Z=" + format_number(z.beats[2].partner->z));
+    DancePlan ik = p;
+    IKState& k = ik.beats[2].partner->ik;
+    k.hand = k.hand == IKHand::Left ? IKHand::Right : IKHand::Left;
+    only_partner_error_at_beat_3(ik, std::string("IK=") + ik_hand_name(k.hand));
+    DancePlan beat = p;
+    beat.beats[2].partner->move_beat += 1;
+    only_partner_error_at_beat_3(beat, "partner MoveBeat=" + std::to_string(beat.beats[2].partner->move_beat) +
+                                           " differs from the leader's " + std::to_string(p.beats[2].leader->move_beat));
+}
+
+// Active="False" takes a move out of generation; a plan that still dances it is refused.
+TEST_CASE("check refuses a leader move that the rules mark inactive") {
+    Rules r = rules_file(source_file("media/salsa/rules.xml"));
+    MoveSet m = moves_file(source_file("media/salsa/moves.xml"));
+    GenerateOptions o;
+    o.seed = 9;
+    DancePlan p = generate(steady_song(180, 200), r, m, o);
+    p.source = "p.xml";
+    REQUIRE(check_plan(p, r, m).empty());
+    // The plan's second move (after the first one's 8 beats) made inactive.
+    REQUIRE(p.beats.size() > 8);
+    REQUIRE(p.beats[8].leader);
+    REQUIRE(p.beats[8].leader->move_beat == 1);
+    const std::string second = p.beats[8].leader->move;
+    r.graph[size_t(r.index(second))].active = false;
+    auto problems = check_plan(p, r, m);
+    const std::string want = "p.xml: beat 9: leader move " + second + " is not Active in ";
+    CHECK(std::any_of(problems.begin(), problems.end(), [&](const Problem& q) { return q.error() && q.message.find(want) == 0; }));
+}
