@@ -168,6 +168,52 @@ TEST_CASE("a turn: the half turns land as planned; the two degrees it drifts are
     for (const MoveDrift& d : fixed.drifts) CHECK(d.dancer == "leader");
 }
 
+// A turn that drifts by 30 degrees: the half turns of TurnRight made -165 degrees instead of -179.
+// Each foot is placed three times; the k-th placement is corrected by k/3 of the rigid motion that
+// takes the foot's end back onto its start (footplan_convert.cpp, place_steps): rotated by -k/3 x 30
+// degrees about the foot's raw end point, then moved k/3 of the way from that end to the start.
+// The values below were computed by hand from the raw placements (from_relative, step by step from
+// left (0, -10, 0) and right (0, 10, 0)), independently of the code: e.g. the left foot's first
+// placement, raw (20, -10, 0), end (-5.17638, -9.31852, 30 deg): offset (25.17638, -0.68148) turned
+// by -10 degrees is (24.91223, 3.70070); plus the end and 1/3 of (end -> start) gives
+// (21.46131, -5.84498), yaw 0 - 10 = -10 degrees.
+TEST_CASE("drift correction: every corrected placement of a 30-degree drifting turn, against hand-computed values") {
+    const std::vector<test::S> turn30 = {{0, 20, -20}, {1, -20, 20, -165}, {0, 0, 20, -165}, {2},
+                                         {1, -20, 20},  {0, 20, -20},       {1, 0, 20},        {2}};
+    const DancePlan plan = make_plan({{"TurnRight", turn30, "Mambo_P", test::mambo_p()}});
+    FootplanOptions keep;
+    keep.correct_drift = false;
+    const FootplanResult raw = make_footplans(plan, steady(120, 8), keep);
+    REQUIRE(raw.drifts.size() == 1);
+    CHECK(raw.drifts[0].degrees == doctest::Approx(30.0).epsilon(1e-9));
+    const std::vector<Footstep>& r = raw.footplan.leader.steps;
+    REQUIRE(r.size() == 6);
+    check_at(r[0].f1, 20, -10, 0);
+    check_at(r[1].f1, 0, 10, -165);
+    check_at(r[2].f1, -5.176380902, -9.318516526, 30, 1e-8);
+    check_at(r[3].f1, -12.496888978, 18.001991550, 30, 1e-8);
+    check_at(r[4].f1, -5.176380902, -9.318516526, 30, 1e-8);
+    check_at(r[5].f1, 4.823619098, 8.001991550, 30, 1e-8);
+
+    const FootplanResult fixed = make_footplans(plan, steady(120, 8), {});
+    REQUIRE(fixed.drifts.size() == 1);
+    CHECK(fixed.drifts[0].corrected);
+    const std::vector<Footstep>& c = fixed.footplan.leader.steps;
+    REQUIRE(c.size() == 6);
+    struct Want { Foot foot; double x, z, yaw_deg; };
+    const Want want[6] = {{Foot::Left, 21.461312867, -5.844975229, -10},   {Foot::Right, -1.881541946, 9.798035913, -175},
+                          {Foot::Left, -1.725460301, -9.772838842, 10},    {Foot::Right, -18.088282028, 12.806960737, 10},
+                          {Foot::Left, 0, -10, 0},                         {Foot::Right, 0, 10, 0}};
+    for (size_t i = 0; i < 6; ++i) {
+        INFO("placement " << i + 1);
+        CHECK(c[i].foot == want[i].foot);
+        check_at(c[i].f1, want[i].x, want[i].z, want[i].yaw_deg, 1e-8);
+        // Each step starts where that foot last stood, on the other foot's corrected placement.
+        if (i >= 2) check_at(c[i].f0, want[i - 2].x, want[i - 2].z, want[i - 2].yaw_deg, 1e-8);
+        if (i >= 1) check_at(c[i].sup, want[i - 1].x, want[i - 1].z, want[i - 1].yaw_deg, 1e-8);
+    }
+}
+
 TEST_CASE("bad options and plans are refused with a message") {
     const DancePlan plan = make_plan({{"Mambo", test::mambo(), "Mambo_P", test::mambo_p()}});
     FootplanOptions o;
