@@ -6,6 +6,7 @@
 
 #include "duet/error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -163,4 +164,48 @@ TEST_CASE("hands: bad input is reported") {
     Motion armless = l;
     armless.skeleton.joints[4].name = "Paw";
     CHECK_THROWS_WITH_AS(join_hands(armless, p, test_keys(), HandsOptions{}), doctest::Contains("wrist"), duet::Error);
+}
+
+// The swivel pole comes from the animated elbow (hands.cpp, solve_hand: swivel_point = elbow): of
+// all the elbows that put the hand where it is (a circle about the shoulder-wrist axis), the solved
+// one is the nearest to the animated elbow. Computed here from the bone lengths, the shoulder and
+// the solved wrist alone; a pole taken from the wrist or elsewhere turns the elbow off that point.
+TEST_CASE("hands: each solved elbow is the nearest to the animated one that reaches the joined hand") {
+    const Motion l0 = dancer(false, 480), p0 = dancer(true, 480);
+    Motion l = l0, p = p0;
+    PlanKeys keys = test_keys();
+    HandsOptions o;
+    REQUIRE(o.swivel_from_elbow);
+    join_hands(l, p, keys, o);
+    double worst = 0, moved_wrist = 0, moved_elbow = 0;
+    int checked = 0;
+    for (int f = 0; f < 480; ++f) {
+        if (ik_weight(keys.partner.hand[0], f * p.frame_time, o.blend) < 1) continue;
+        const WorldPose before = p0.world_pose(f), after = p.world_pose(f);
+        for (size_t shoulder : {size_t(2), size_t(5)}) {
+            const glm::dvec3 s = after.positions[shoulder], e = after.positions[shoulder + 1], w = after.positions[shoulder + 2];
+            const glm::dvec3 e0 = before.positions[shoulder + 1];
+            const double l1 = glm::length(before.positions[shoulder + 1] - before.positions[shoulder]);
+            const double l2 = glm::length(before.positions[shoulder + 2] - before.positions[shoulder + 1]);
+            // The circle of elbows: centre on the shoulder-wrist axis, radius from the two lengths.
+            const double d = glm::length(w - s);
+            const glm::dvec3 axis = (w - s) / d;
+            const double a = (l1 * l1 - l2 * l2 + d * d) / (2 * d);
+            const glm::dvec3 centre = s + a * axis;
+            const double r = std::sqrt(std::max(0.0, l1 * l1 - a * a));
+            glm::dvec3 towards = e0 - centre;
+            towards -= glm::dot(towards, axis) * axis;  // the animated elbow's direction about the axis
+            REQUIRE(glm::length(towards) > 1e-6);
+            const glm::dvec3 nearest = centre + r * glm::normalize(towards);
+            worst = std::max(worst, glm::length(e - nearest));
+            moved_wrist = std::max(moved_wrist, glm::length(w - before.positions[shoulder + 2]));
+            moved_elbow = std::max(moved_elbow, glm::length(e - e0));
+        }
+        ++checked;
+    }
+    MESSAGE("elbows " << worst << " cm from the nearest reaching elbow at most (moved " << moved_elbow << " cm, wrists "
+                      << moved_wrist << " cm)");
+    CHECK(checked > 100);
+    CHECK(moved_wrist > 5);  // the IK did move the hands, and the elbows with them
+    CHECK(worst <= 0.1);
 }
