@@ -11,7 +11,8 @@ set(DUET_FUZZ_TARGETS
   "rules:duet_danceplan_core"
   "moves:duet_danceplan_core"
   "danceplan:duet_danceplan_core"
-  "bvh:duet_stepspace_core")
+  "bvh:duet_stepspace_core"
+  "footplan:duet_stepspace_core")
 
 set(DUET_FUZZ_BUILT "")
 foreach(entry ${DUET_FUZZ_TARGETS})

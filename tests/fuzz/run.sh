@@ -6,7 +6,7 @@
 #   tests/fuzz/run.sh [-j N] [SECONDS] [TARGET...]
 #
 #   SECONDS  time per target (default 600)
-#   TARGET   midi rules moves danceplan bvh (default: every one that is built)
+#   TARGET   midi rules moves danceplan bvh footplan (default: every one that is built)
 #   -j N     run N targets at once (default 1; the machine is shared)
 #
 # Work folders (gitignored): tests/fuzz/corpus-<name>/ (the corpus, kept between runs) and
@@ -20,7 +20,7 @@ set -euo pipefail
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build_dir=${DUET_FUZZ_BUILD:-$source_dir/build-fuzz}
 shared_dir=${DUET_SHARED_DIR:-$source_dir/../shared}
-all_targets=(midi rules moves danceplan bvh)
+all_targets=(midi rules moves danceplan bvh footplan)
 
 jobs=1
 if [[ ${1:-} == -j ]]; then
@@ -94,6 +94,9 @@ seed_corpus() {
         danceplan)
             copy_seeds "$corpus" "$shared_dir"/fixtures/seed/danceplan.xml "$fixtures"/bad/xml/plan_*.xml \
                 "$fixtures"/danceplan/*.xml ;;
+        footplan)
+            copy_seeds "$corpus" "$fixtures"/footplan/*.csv
+            ;;
         bvh)
             copy_seeds "$corpus" "$fixtures"/bad/bvh/*.bvh
             local f

@@ -112,6 +112,7 @@ TEST_CASE("the fuzz entries take every seed and bad input") {
                             shared_files("fixtures/seed", "moves", ".xml"))},
         {"fuzz_danceplan", join(inputs_like(bad / "xml", "plan_", ".xml"), shared_files("fixtures/seed", "danceplan", ".xml"))},
         {"fuzz_bvh", inputs_like(bad / "bvh", "", ".bvh")},
+        {"fuzz_footplan", inputs_like("tests/fixtures/footplan", "", ".csv")},
     };
     int built = 0;
     for (const Seeds& s : seeds) {
