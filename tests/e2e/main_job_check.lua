@@ -16,6 +16,99 @@ assert(#problems == 0, "the plan leaves the rules")
 local s = plan:summary()
 assert(s.song_beats == #song:beats(), ("the plan covers %d beats of %d"):format(s.song_beats, #song:beats()))
 
+-- The saved footplan CSVs against footprints computed here, independently of stepspace.footplans:
+-- the plan's relative steps accumulated by hand as README.md says ("Footplan CSV"; the danceplan's
+-- X, Z in the support foot's frame, Rot in degrees), from the neutral stances (the leader at the
+-- origin facing +X, left foot at z = -10; the partner 70 cm away facing him), each move's drift
+-- taken out k/n at the k-th of n placements of a foot. Touch-downs on the song's beats.
+local function wrap(a)
+  while a > math.pi do a = a - 2 * math.pi end
+  while a <= -math.pi do a = a + 2 * math.pi end
+  return a
+end
+local function from_relative(s, x, z, rot)
+  local c, sn = math.cos(s.yaw), math.sin(s.yaw)
+  return { x = s.x + x * c + z * sn, z = s.z - x * sn + z * c, yaw = wrap(s.yaw + rot) }
+end
+local function expected_footprints(who, left, right)
+  local feet, out, move = { [0] = left, [1] = right }, {}, nil
+  local function close_move()
+    if not move then return end
+    local turn, start_at, end_at = {}, move.start, {}
+    for f = 0, 1 do
+      end_at[f] = move.cur[f]
+      turn[f] = wrap(end_at[f].yaw - start_at[f].yaw)
+    end
+    for _, p in ipairs(move.placed) do
+      local f, a = p.foot, p.k / move.count[p.foot]
+      local x, z = p.raw.x - end_at[f].x, p.raw.z - end_at[f].z
+      local th = -a * turn[f]
+      local nx, nz = x * math.cos(th) + z * math.sin(th), -x * math.sin(th) + z * math.cos(th)
+      out[#out + 1] = { beat = p.beat, foot = f, time = p.time,
+                        x = nx + end_at[f].x + a * (start_at[f].x - end_at[f].x),
+                        z = nz + end_at[f].z + a * (start_at[f].z - end_at[f].z), yaw = wrap(p.raw.yaw + th) }
+    end
+    -- The last placement of each foot (k = n) is back on its start: the next move starts there.
+    feet = { [0] = start_at[0], [1] = start_at[1] }
+  end
+  for b in plan:beats() do
+    local s = b[who]
+    if s then
+      if not (move and move.name == s.move and move.last_beat < s.move_beat) then
+        close_move()
+        move = { name = s.move, first = b.beat, start = { [0] = feet[0], [1] = feet[1] },
+                 cur = { [0] = feet[0], [1] = feet[1] }, count = { [0] = 0, [1] = 0 }, placed = {} }
+      end
+      move.last_beat = s.move_beat
+      if s.foot == 0 or s.foot == 1 then
+        local f = s.foot
+        move.cur[f] = from_relative(move.cur[1 - f], s.x, s.z, math.rad(s.rot))
+        move.count[f] = move.count[f] + 1
+        move.placed[#move.placed + 1] = { foot = f, k = move.count[f], raw = move.cur[f], beat = b.beat,
+                                          time = song:time_at_beat(b.beat) }
+      end
+    end
+  end
+  close_move()
+  return out
+end
+local function read_footplan_csv(path)
+  local rows, header = {}, {}
+  for line in io.lines(path) do
+    local key, v = line:match("^# (%a+): (.*)$")
+    if key then header[key] = v end
+    if line:match("^%d") then
+      local c = {}
+      for field in line:gmatch("[^,]+") do c[#c + 1] = field end
+      assert(#c == 16, path .. ": a row of " .. #c .. " columns: " .. line)
+      rows[#rows + 1] = { beat = tonumber(c[1]), move = c[2], foot = c[3] == "left" and 0 or 1, touch_down = tonumber(c[6]),
+                          x = tonumber(c[11]), z = tonumber(c[12]), yaw = math.rad(tonumber(c[13])) }
+    end
+  end
+  return rows, header
+end
+local neutral = { leader = { { x = 0, z = -10, yaw = 0 }, { x = 0, z = 10, yaw = 0 } },
+                  partner = { { x = 70, z = 10, yaw = math.pi }, { x = 70, z = -10, yaw = math.pi } } }
+for _, who in ipairs { "leader", "partner" } do
+  local rows, header = read_footplan_csv(out .. "/" .. who .. ".footplan.csv")
+  assert(header.dancer == who, who .. ".footplan.csv: dancer " .. tostring(header.dancer))
+  local want = expected_footprints(who, neutral[who][1], neutral[who][2])
+  assert(#rows == #want and #rows > 100, ("%s: %d footprints in the CSV, %d computed"):format(who, #rows, #want))
+  local worst = 0
+  for i, w in ipairs(want) do
+    local r = rows[i]
+    local where = ("%s.footplan.csv row %d (beat %d)"):format(who, i, w.beat)
+    assert(r.beat == w.beat and r.foot == w.foot, where .. ": beat " .. r.beat .. ", foot " .. r.foot)
+    assert(math.abs(r.touch_down - w.time) <= 1e-5, ("%s: touch-down %.6f s, the beat is at %.6f s"):format(where, r.touch_down, w.time))
+    local d = math.max(math.abs(r.x - w.x), math.abs(r.z - w.z))
+    local dyaw = math.abs(wrap(r.yaw - w.yaw))
+    assert(d <= 1e-4 and dyaw <= 1e-5, ("%s: (%.6f, %.6f, %.4f deg), computed (%.6f, %.6f, %.4f deg)"):format(
+      where, r.x, r.z, math.deg(r.yaw), w.x, w.z, math.deg(w.yaw)))
+    worst = math.max(worst, d)
+  end
+  print(("%s.footplan.csv: %d footprints as computed (within %.1g cm)"):format(who, #rows, worst))
+end
+
 -- Both BVH files load back, at the song's length.
 local leader = stepspace.load_bvh(out .. "/leader.bvh")
 local partner = stepspace.load_bvh(out .. "/partner.bvh")
