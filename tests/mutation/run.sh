@@ -82,7 +82,7 @@ for line in "${selected[@]}"; do
     result="SURVIVED"
     survivors=$((survivors + 1))
   else
-    failed=$(grep -E '^\s*[0-9]+ - ' "$scratch/ctest.log" | sed 's/^ *[0-9]* - //; s/ (.*//' | paste -sd, || true)
+    failed=$(grep -E '^[[:space:]]*[0-9]+ - ' "$scratch/ctest.log" | sed -E 's/^[[:space:]]*[0-9]+ - //; s/ \(.*//' | paste -sd, || true)
     result="killed by ${failed:-the tests}"
   fi
   cp "$scratch/ctest.log" "$scratch/$name.ctest.log" 2> /dev/null || true
