@@ -64,8 +64,7 @@ LocalPose Motion::local_pose(int frame) const {
     return pose;
 }
 
-// Spherical interpolation along the shorter arc (q and -q are the same rotation).
-static glm::dquat slerp_short(glm::dquat a, glm::dquat b, double t) {
+glm::dquat slerp_short(glm::dquat a, glm::dquat b, double t) {
     if (glm::dot(a, b) < 0) b = -b;
     return glm::normalize(glm::slerp(a, b, t));
 }

@@ -6,11 +6,6 @@
 
 namespace duet::ik {
 
-double smoothstep(double x) {
-    x = std::clamp(x, 0.0, 1.0);
-    return x * x * (3 - 2 * x);
-}
-
 namespace {
 
 double span_weight(const HandSpan& s, double t, double blend) {

@@ -6,6 +6,8 @@
 // behaviour, which pops).
 #pragma once
 
+#include "duet/motion.h"
+
 #include <string>
 #include <vector>
 
@@ -18,8 +20,8 @@ struct HandSpan {
     std::string target = "Opposite";
 };
 
-// 3x^2 - 2x^3 on [0, 1], clamped outside.
-double smoothstep(double x);
+// 3x^2 - 2x^3 on [0, 1], clamped outside (the model's, duet/motion.h).
+using duet::smoothstep;
 
 // The IK weight in [0, 1] at time t. Spans must be in time order and not overlap.
 double ik_weight(const std::vector<HandSpan>& spans, double t, double blend);

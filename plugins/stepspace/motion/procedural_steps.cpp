@@ -28,11 +28,6 @@ glm::dquat about(const glm::dvec3& axis, double radians) { return glm::angleAxis
 // The world orientation that turns the skeleton's rest facing (+Z) to face `yaw`.
 glm::dquat facing(double yaw) { return about(kUp, yaw + M_PI / 2); }
 
-double smoothstep(double u) {
-    u = std::clamp(u, 0.0, 1.0);
-    return u * u * (3 - 2 * u);
-}
-
 // Zero-phase exponential smoothing (forward then backward), for pelvis paths.
 void smooth(std::vector<double>& v, double alpha) {
     for (size_t i = 1; i < v.size(); ++i) v[i] = v[i - 1] + alpha * (v[i] - v[i - 1]);

@@ -36,11 +36,6 @@ struct FootTarget {
     std::vector<glm::dquat> foot;
 };
 
-glm::dquat slerp_short(const glm::dquat& a, glm::dquat b, double u) {
-    if (glm::dot(a, b) < 0) b = -b;
-    return glm::normalize(glm::slerp(a, b, u));
-}
-
 // The leg at any time: ankle and foot orientation interpolated between frames.
 struct LegAt {
     glm::dvec3 ankle;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "duet/footplan.h"
+#include "duet/motion.h"  // smoothstep
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -39,11 +40,5 @@ constexpr double kHeadingArm = 20;
 // than the example's is not slowed down beyond that: the example holds its first (stance
 // before) or last (stance after) frame for the excess. Outside [start, end] the ends are held.
 double warp_time(const double plan[4], const double example[4], double t, double max_stretch);
-
-// Hermite smoothstep of u clamped to [0, 1].
-inline double smoothstep(double u) {
-    u = u < 0 ? 0 : u > 1 ? 1 : u;
-    return u * u * (3 - 2 * u);
-}
 
 } // namespace duet::stepspace

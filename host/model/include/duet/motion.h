@@ -108,4 +108,12 @@ glm::dvec3 direction_of_yaw(double yaw);
 // Wraps an angle into (-π, π].
 double wrap_angle(double radians);
 
+// Spherical interpolation along the shorter arc (q and -q are the same rotation), normalized.
+glm::dquat slerp_short(glm::dquat a, glm::dquat b, double t);
+// The Hermite smoothstep 3u² - 2u³ of u clamped to [0, 1]: the ease of every blend and swing.
+inline double smoothstep(double u) {
+    u = u < 0 ? 0 : u > 1 ? 1 : u;
+    return u * u * (3 - 2 * u);
+}
+
 } // namespace duet
