@@ -8,6 +8,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/instrument.cmake)
 # tests/unit/reliability/CMakeLists.txt and run.sh).
 set(DUET_FUZZ_TARGETS
   "midi:duet_midi_core"
+  "audio:duet_audio_core"
   "rules:duet_danceplan_core"
   "moves:duet_danceplan_core"
   "danceplan:duet_danceplan_core"

@@ -6,7 +6,7 @@
 #   tests/fuzz/run.sh [-j N] [SECONDS] [TARGET...]
 #
 #   SECONDS  time per target (default 600)
-#   TARGET   midi rules moves danceplan bvh footplan (default: every one that is built)
+#   TARGET   midi audio rules moves danceplan bvh footplan (default: every one that is built)
 #   -j N     run N targets at once (default 1; the machine is shared)
 #
 # Work folders (gitignored): tests/fuzz/corpus-<name>/ (the corpus, kept between runs) and
@@ -20,7 +20,7 @@ set -euo pipefail
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build_dir=${DUET_FUZZ_BUILD:-$source_dir/build-fuzz}
 shared_dir=${DUET_SHARED_DIR:-$source_dir/../shared}
-all_targets=(midi rules moves danceplan bvh footplan)
+all_targets=(midi audio rules moves danceplan bvh footplan)
 
 jobs=1
 if [[ ${1:-} == -j ]]; then
@@ -97,6 +97,16 @@ seed_corpus() {
         footplan)
             copy_seeds "$corpus" "$fixtures"/footplan/*.csv
             ;;
+        audio)
+            # Two seconds of clicks at 172 bpm, small enough for the fuzzer to mutate headers and
+            # frames, in each container libsndfile reads (ffmpeg is the video's encoder already).
+            local clicks="aevalsrc='if(lt(mod(t\,0.349)\,0.01)\,sin(2*PI*1000*t)\,0)':s=8000:d=2"
+            local codec
+            for codec in "wav pcm_s16le" "f32.wav pcm_f32le" "flac flac" "ogg libvorbis"; do
+                set -- $codec
+                [[ -f $corpus/seed-clicks.$1 ]] || ffmpeg -v error -nostdin -f lavfi -i "$clicks" -c:a "$2" \
+                    "$corpus/seed-clicks.$1" || echo "run.sh: no $1 seed (ffmpeg failed)" >&2
+            done ;;
         bvh)
             copy_seeds "$corpus" "$fixtures"/bad/bvh/*.bvh
             local f
@@ -119,7 +129,7 @@ fuzz_one() {
     local work=$build_dir/fuzz/work-$name
     local crash_dir=$source_dir/tests/fixtures/crash/fuzz_$name
     local dict=$source_dir/tests/fuzz/xml.dict  # rules, moves and danceplan share one
-    [[ $name == midi || $name == bvh ]] && dict=$source_dir/tests/fuzz/$name.dict
+    [[ -f $source_dir/tests/fuzz/$name.dict ]] && dict=$source_dir/tests/fuzz/$name.dict
     rm -rf "$work"
     mkdir -p "$work/artifacts"
     seed_corpus "$name"

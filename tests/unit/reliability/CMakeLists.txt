@@ -5,8 +5,8 @@
 # Each tests/fuzz/fuzz_<name>.cpp is compiled in here with its entry renamed to
 # duet_fuzz_<name>, so all of them fit one executable; fuzz_entries.cpp (generated) lists the
 # ones built, and the tests know the others are missing rather than silently absent.
-set(reliability_fuzz_names midi rules moves danceplan bvh footplan)
-set(reliability_cores duet_midi_core duet_danceplan_core duet_danceplan_core duet_danceplan_core
+set(reliability_fuzz_names midi audio rules moves danceplan bvh footplan)
+set(reliability_cores duet_midi_core duet_audio_core duet_danceplan_core duet_danceplan_core duet_danceplan_core
     duet_stepspace_core duet_stepspace_core)
 set(reliability_sources test_bad_inputs.cpp test_crash_replay.cpp test_atomic_outputs.cpp bad_inputs.cpp)
 set(reliability_libs "")

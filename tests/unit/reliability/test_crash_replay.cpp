@@ -11,7 +11,11 @@
 #include "duet/files.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <limits>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -54,6 +58,25 @@ void replay(const FuzzEntry& entry, const fs::path& file) {
     int result = -1;
     CHECK_NOTHROW(result = entry.function(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()));
     CHECK(result == 0);
+}
+
+// A WAV file's bytes: `format` 1 (16-bit PCM) or 3 (32-bit float), `data` as it follows the
+// header; `claimed` is the data size the header states (0: the true one).
+std::string wav_bytes(int format, int rate, const std::string& data, uint32_t claimed = 0) {
+    auto u32 = [](uint32_t v) { return std::string{char(v), char(v >> 8), char(v >> 16), char(v >> 24)}; };
+    auto u16 = [](uint16_t v) { return std::string{char(v), char(v >> 8)}; };
+    const uint16_t bits = format == 3 ? 32 : 16;
+    const uint32_t size = claimed ? claimed : uint32_t(data.size());
+    return "RIFF" + u32(36 + size) + "WAVE" + "fmt " + u32(16) + u16(uint16_t(format)) + u16(1) + u32(uint32_t(rate)) +
+           u32(uint32_t(rate) * bits / 8) + u16(bits / 8) + u16(bits) + "data" + u32(size) + data;
+}
+
+// Two seconds of mono samples at 8 kHz: a click every 0.349 s (172 bpm), `fill` between.
+std::vector<float> clicks(float fill) {
+    std::vector<float> v(16000, fill);
+    for (size_t i = 0; i < v.size(); ++i)
+        if (std::fmod(double(i) / 8000.0, 0.349) < 0.01) v[i] = float(std::sin(double(i) * 0.785));
+    return v;
 }
 
 void enter_source_dir() { REQUIRE(::chdir(duet::test::source_dir().c_str()) == 0); }
@@ -113,6 +136,7 @@ TEST_CASE("the fuzz entries take every seed and bad input") {
         {"fuzz_danceplan", join(inputs_like(bad / "xml", "plan_", ".xml"), shared_files("fixtures/seed", "danceplan", ".xml"))},
         {"fuzz_bvh", inputs_like(bad / "bvh", "", ".bvh")},
         {"fuzz_footplan", inputs_like("tests/fixtures/footplan", "", ".csv")},
+        {"fuzz_audio", {}},  // no audio is committed: its seeds are made below
     };
     int built = 0;
     for (const Seeds& s : seeds) {
@@ -128,4 +152,37 @@ TEST_CASE("the fuzz entries take every seed and bad input") {
         }
     }
     MESSAGE(built, " of ", seeds.size(), " fuzz entries built");
+}
+
+TEST_CASE("the audio fuzz entry takes clicks, NaN and infinite samples and lying headers") {
+    const FuzzEntry* entry = find_entry("fuzz_audio");
+    REQUIRE(entry != nullptr);
+    if (!entry->function) duet::test::skip("fuzz_audio is not built here (the midi plug-in is left out)");
+    auto floats = [](const std::vector<float>& v) { return std::string(reinterpret_cast<const char*>(v.data()), v.size() * 4); };
+    auto pcm16 = [](const std::vector<float>& v) {
+        std::string s;
+        for (float x : v) {
+            const int16_t q = int16_t(std::lround(std::clamp(x, -1.0f, 1.0f) * 32767));
+            s += char(q & 0xff);
+            s += char((q >> 8) & 0xff);
+        }
+        return s;
+    };
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    std::vector<float> spiky = clicks(0);
+    for (size_t i = 0; i < spiky.size(); i += 997) spiky[i] = i % 2 ? inf : -inf;
+    const std::vector<std::pair<const char*, std::string>> inputs = {
+        {"16-bit clicks", wav_bytes(1, 8000, pcm16(clicks(0)))},
+        {"float clicks", wav_bytes(3, 8000, floats(clicks(0)))},
+        {"float NaN between the clicks", wav_bytes(3, 8000, floats(clicks(nan)))},
+        {"float infinities", wav_bytes(3, 8000, floats(spiky))},
+        {"a header claiming 2 GB", wav_bytes(1, 8000, pcm16(clicks(0)), 0x7ffffff0u)},
+        {"a header alone", wav_bytes(1, 8000, "", 1000)},
+    };
+    for (const auto& [what, bytes] : inputs) {
+        INFO(what);
+        int result = -1;
+        CHECK_NOTHROW(result = entry->function(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()));
+        CHECK(result == 0);
+    }
 }

@@ -28,4 +28,8 @@ struct AudioFile {
 // kMaxAudioSeconds, read error). The path is noted as an input of the run (duet/files.h).
 AudioFile read_audio_file(const std::string& path, bool mono = false);
 
+// The same for a file's bytes already in memory (tests, the fuzz target); `name` stands for the
+// file in messages. Not noted as an input.
+AudioFile read_audio_bytes(const std::string& bytes, const std::string& name, bool mono = false);
+
 } // namespace duet

@@ -5,12 +5,16 @@
 #include "audio_song.h"
 #include "test_support.h"
 
+#include <duet/audio_file.h>
 #include <duet/error.h>
 
 #include <sndfile.h>
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <iterator>
+#include <limits>
 
 namespace {
 
@@ -123,4 +127,69 @@ TEST_CASE("audio options are validated with the field's name and range") {
     o = {};
     o.tightness = -1;
     CHECK_THROWS_WITH_AS(o.validate(), doctest::Contains("tightness"), duet::Error);
+}
+
+namespace {
+
+std::string read_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// A canonical 44-byte PCM WAV header; `data_bytes` is what it claims, not what follows.
+std::string wav_header(int channels, int rate, uint32_t data_bytes) {
+    auto u32 = [](uint32_t v) { return std::string{char(v), char(v >> 8), char(v >> 16), char(v >> 24)}; };
+    auto u16 = [](uint16_t v) { return std::string{char(v), char(v >> 8)}; };
+    const uint16_t block = uint16_t(channels * 2);
+    return "RIFF" + u32(36 + data_bytes) + "WAVE" + "fmt " + u32(16) + u16(1) + u16(uint16_t(channels)) + u32(uint32_t(rate)) +
+           u32(uint32_t(rate) * block) + u16(block) + u16(16) + "data" + u32(data_bytes);
+}
+
+} // namespace
+
+TEST_CASE("decoding bytes in memory gives what decoding the file gives") {
+    const std::string dir = duet::test::temp_dir("audio-bytes");
+    const std::string path = dir + "/a.flac";
+    write_tone(path, SF_FORMAT_FLAC | SF_FORMAT_PCM_16, 22050, 2205);
+    const duet::AudioFile from_file = duet::read_audio_file(path, true);
+    const duet::AudioFile from_bytes = duet::read_audio_bytes(read_bytes(path), "a.flac", true);
+    CHECK(from_bytes.rate == 22050);
+    CHECK(from_bytes.file_channels == 2);
+    CHECK(from_bytes.samples == from_file.samples);
+    CHECK_THROWS_WITH_AS(duet::read_audio_bytes("not audio at all", "junk.ogg"),
+                         doctest::Contains("junk.ogg: cannot decode audio"), duet::Error);
+}
+
+TEST_CASE("a hostile header cannot make the decoder allocate what the data cannot back") {
+    // Each header claims far more data than follows: the decoder gives what the bytes hold (or
+    // a message naming the file), never reserves what the header asked for.
+    struct Case { int channels; int rate; uint32_t claimed; };
+    for (Case c : {Case{2, 8000, 0xfffffff0u}, Case{1, 48000, 1u << 30}, Case{1, 384000, 0x7fffffffu}}) {
+        try {
+            auto audio = duet::read_audio_bytes(wav_header(c.channels, c.rate, c.claimed) + std::string(200, '\x10'), "short.wav", true);
+            CHECK(audio.samples.size() <= 100);
+        } catch (const duet::Error& e) {
+            CHECK(std::string(e.what()).find("short.wav") != std::string::npos);
+        }
+    }
+    // More channels than a song has: a message, not a huge block buffer.
+    CHECK_THROWS_WITH_AS(duet::read_audio_bytes(wav_header(1000, 8000, 2000 * 4) + std::string(2000 * 4, '\0'), "wide.wav"),
+                         doctest::Contains("1000 channels at 8000 Hz (expected 1-64 channels"), duet::Error);
+}
+
+TEST_CASE("NaN and infinite samples in a float file decode as silence") {
+    const std::string dir = duet::test::temp_dir("audio-nan");
+    const std::string path = dir + "/nan.wav";
+    SF_INFO info{};
+    info.samplerate = 8000;
+    info.channels = 1;
+    info.format = SF_FORMAT_WAV | SF_FORMAT_FLOAT;
+    SNDFILE* f = sf_open(path.c_str(), SFM_WRITE, &info);
+    REQUIRE(f != nullptr);
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    std::vector<float> data = {0.5f, nan, -inf, inf, -0.25f};
+    sf_writef_float(f, data.data(), sf_count_t(data.size()));
+    sf_close(f);
+    const duet::AudioFile audio = duet::read_audio_file(path);
+    CHECK(audio.samples == std::vector<float>{0.5f, 0, 0, 0, -0.25f});
 }
