@@ -5,5 +5,5 @@ add_library(duet_danceplan_core STATIC
 target_link_libraries(duet_danceplan_core PUBLIC libduet PkgConfig::TINYXML2)
 target_include_directories(duet_danceplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-duet_add_plugin(danceplan SOURCES plugin.cpp plugin_log.cpp wrap_danceplan.cpp wrap_Rules.cpp wrap_Moves.cpp wrap_DancePlan.cpp
+duet_add_plugin(danceplan SOURCES plugin.cpp wrap_danceplan.cpp wrap_Rules.cpp wrap_Moves.cpp wrap_DancePlan.cpp
   LIBS duet_danceplan_core)

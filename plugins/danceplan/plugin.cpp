@@ -4,14 +4,24 @@
 #include "plugin_log.h"
 #include "wrap_danceplan.h"
 
+namespace duet::danceplan {
+
+namespace {
+PluginLog g_log("danceplan");
+}
+
+const PluginLog& plugin_log() { return g_log; }
+
+} // namespace duet::danceplan
+
 namespace {
 
 int init(const duet_host* host, char*, size_t) {
-    duet::danceplan::set_log(static_cast<const duet_log_v1*>(host->get_service(host, "duet.log/1")));
+    duet::danceplan::g_log.attach(host);
     return 0;
 }
 
-void deinit() { duet::danceplan::set_log(nullptr); }
+void deinit() { duet::danceplan::g_log.detach(); }
 
 } // namespace
 

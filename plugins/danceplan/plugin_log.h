@@ -1,14 +1,10 @@
-// plugin_log.h: the plug-in's messages to the host log (the duet.log/1 service).
+// plugin_log.h: the danceplan plug-in's log (duet/plugin_log.h), attached in plugin.cpp.
 #pragma once
 
-#include <string>
-
-#include "duet/plugin.h"
+#include "duet/plugin_log.h"
 
 namespace duet::danceplan {
 
-// Remembers the host's log service (nullptr: messages go to standard error).
-void set_log(const duet_log_v1* log);
-void log_warning(const std::string& message);
+const PluginLog& plugin_log();
 
 } // namespace duet::danceplan

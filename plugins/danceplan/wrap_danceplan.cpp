@@ -107,7 +107,7 @@ void push_problems(lua_State* L, const std::vector<Problem>& problems) {
 }
 
 void push_plan(lua_State* L, std::shared_ptr<DancePlan> plan) {
-    for (const std::string& w : plan->warnings) log_warning(w);
+    for (const std::string& w : plan->warnings) plugin_log().warn(w);
     lua::push_object(L, std::move(plan));
 }
 

@@ -6,6 +6,7 @@
 #include "render.h"
 #include "window.h"
 #include "audio.h"
+#include "plugin_log.h"
 
 #include "duet/files.h"
 #include "duet/lua_classes.h"
@@ -107,6 +108,7 @@ int w_render(lua_State* L) {
         r.hud = o.boolean("hud", true);
         r.scene.footprints = o.boolean("footprints", true);
         r.context = o.choice("context", "auto", {"auto", "egl", "glfw"});
+        // Progress is for the terminal, not the log: it shows whatever DUET_LOG says ("quiet" hides it).
         if (!o.boolean("quiet", false)) r.progress = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
         RenderResult res = render(c, r);
         lua_createtable(L, 0, 6);
@@ -269,7 +271,7 @@ int w_show(lua_State* L) {
             lua_pop(L, 1);
             if (t != LUA_TNIL) o.fail("regenerate", "function(seed, ik) returning leader, partner, plan");
         }
-        s.log = [](const std::string& line) { std::fprintf(stderr, "viewer: %s\n", line.c_str()); };
+        s.log = [](const std::string& line) { plugin_log().info(line); };
         show(std::move(c), s);
         luaL_unref(L, LUA_REGISTRYINDEX, ref);
         ref = LUA_NOREF;

@@ -1,4 +1,4 @@
-duet_add_test(host_tests SOURCES test_loader.cpp test_luax.cpp test_files.cpp test_errors.cpp test_random.cpp)
+duet_add_test(host_tests SOURCES test_loader.cpp test_luax.cpp test_files.cpp test_errors.cpp test_random.cpp test_plugin_log.cpp)
 target_compile_definitions(host_tests PRIVATE DUET_FIXTURE_DIR="${DUET_FIXTURE_DIR}")
 add_dependencies(host_tests duet_fixture_plugins)
 
