@@ -5,26 +5,10 @@
 -- (MidiWriter:save -> write_file_atomic) under a file-size limit (ulimit -f) smaller than the
 -- file, so the kernel kills it (SIGXFSZ) in the middle of writing, every time. The temporary
 -- file it leaves behind proves the kill came half-way; it is never the output's name.
-local ok_midi, midi = pcall(require, "midi")
-if not ok_midi then
-  print("skipped: the midi plug-in is not built")
-  os.exit(77)
-end
+local t = require "tests.lua.lib.testlib"
+local midi = t.require_or_skip("reliability_killed_write", "midi")
 local exe = os.getenv("DUET_EXE") or "build/bin/duet"
-
-local function shell_quote(s) return "'" .. s:gsub("'", "'\\''") .. "'" end
-local function read(path)
-  local f = io.open(path, "rb")
-  if not f then return nil end
-  local bytes = f:read("a")
-  f:close()
-  return bytes
-end
-local function write(path, bytes)
-  local f = assert(io.open(path, "wb"))
-  f:write(bytes)
-  f:close()
-end
+local shell_quote, read, write = t.shell_quote, t.read, t.write
 local function files_in(dir)
   local names = {}
   local p = assert(io.popen("ls -A " .. shell_quote(dir)))
@@ -34,9 +18,7 @@ local function files_in(dir)
   return names
 end
 
-local dir = os.tmpname()
-os.remove(dir)
-assert(os.execute("mkdir -p " .. shell_quote(dir)))
+local dir = t.temp_dir()
 local out = dir .. "/song.mid"
 
 -- The writer: `notes` notes, about 8 bytes each, then one save to arg[1].

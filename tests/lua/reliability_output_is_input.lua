@@ -1,31 +1,16 @@
 -- reliability_output_is_input: an output path that names a file this run has read is
 -- refused (duet/files.h: write_file_atomic refuses to write over an input), however the path
 -- is spelled, and the input is left untouched. A new path is still written.
-local ok_midi, midi = pcall(require, "midi")
-if not ok_midi then
-  print("skipped: the midi plug-in is not built")
-  os.exit(77)
-end
-
-local function shell_quote(s) return "'" .. s:gsub("'", "'\\''") .. "'" end
-local function read(path)
-  local f = io.open(path, "rb")
-  if not f then return nil end
-  local bytes = f:read("a")
-  f:close()
-  return bytes
-end
+local t = require "tests.lua.lib.testlib"
+local midi = t.require_or_skip("reliability_output_is_input", "midi")
+local shell_quote, read = t.shell_quote, t.read
 local function copy(from, to)
   local bytes = assert(read(from), from)
-  local f = assert(io.open(to, "wb"))
-  f:write(bytes)
-  f:close()
+  t.write(to, bytes)
   return bytes
 end
 
-local dir = os.tmpname()
-os.remove(dir)
-assert(os.execute("mkdir -p " .. shell_quote(dir .. "/sub")))
+local dir = t.temp_dir("sub")
 
 -- Expects fn() to fail with the refusal naming `path`, and the input to keep its bytes.
 local function refused(what, path, input, bytes, fn)

@@ -1,14 +1,9 @@
 -- viewer: snapshot, frames, chart and the options' errors, through the real duet binary.
+local t = require "tests.lua.lib.testlib"
 local viewer = require "viewer"
-
-local tmp = os.getenv("TMPDIR") or "/tmp"
-local dir = tmp .. "/duet-lua-viewer-" .. tostring(os.time()) .. "-" .. tostring(math.random(1e6))
-assert(os.execute("mkdir -p '" .. dir .. "'"))
-
-local function contains(s, part) return s:find(part, 1, true) ~= nil end
-local function read(path)
-  local f = assert(io.open(path, "rb")); local s = f:read("a"); f:close(); return s
-end
+local dir = t.temp_dir()
+local contains = t.contains
+local function read(path) return assert(t.read(path), path) end
 
 -- Options are checked before anything is drawn.
 local leader = viewer.mannequin{seconds = 1, fps = 30}

@@ -1,20 +1,12 @@
 -- viewer.chart: a plan's footprints as SVG and PNG, and the formats it refuses. The plan is
 -- generated from the project's salsa files (media/salsa), so no ../shared is needed; without the
 -- danceplan plug-in the script is reported skipped (exit 77), never passed.
+local t = require "tests.lua.lib.testlib"
 local viewer = require "viewer"
-local have_dp, danceplan = pcall(require, "danceplan")
-if not have_dp then
-  print("viewer_chart: skipped: the danceplan plug-in is not built")
-  os.exit(77)
-end
-
-local tmp = os.getenv("TMPDIR") or "/tmp"
-local dir = tmp .. "/duet-lua-chart-" .. tostring(os.time()) .. "-" .. tostring(math.random(1e6))
-assert(os.execute("mkdir -p '" .. dir .. "'"))
-local function contains(s, part) return s:find(part, 1, true) ~= nil end
-local function read(path)
-  local f = assert(io.open(path, "rb")); local s = f:read("a"); f:close(); return s
-end
+local danceplan = t.require_or_skip("viewer_chart", "danceplan")
+local dir = t.temp_dir()
+local contains = t.contains
+local function read(path) return assert(t.read(path), path) end
 
 local plan = danceplan.generate{song = {bpm = 180, beats = 64}, rules = danceplan.load_rules "media/salsa/rules.xml",
                                 moves = danceplan.load_moves "media/salsa/moves.xml", seed = 7}

@@ -1,6 +1,6 @@
 // Headless rendering speed: one 1280 x 720 frame drawn and read back, with and without
-// multisampling, one frame at a time (frame) and overlapped through pixel buffers as
-// viewer.render reads them (frame_overlapped); the PNG encoding of a frame; and viewer.render
+// multisampling, one frame at a time and overlapped through pixel buffers as viewer.render
+// reads them (frame); the PNG encoding of a frame; and viewer.render
 // itself making 10 s of video (drawing, read-back and ffmpeg all at once: video_10s).
 #include "context.h"
 #include "mannequin.h"
@@ -26,36 +26,11 @@ Couple couple() {
     return c;
 }
 
+// One frame drawn and read back; range(0): multisamples, range(1): 1 to read back overlapped
+// through pixel buffers, as viewer.render does (frame i is collected while frame i + 1 is drawn).
 void frame(benchmark::State& state) {
     const int w = 1280, h = 720, samples = int(state.range(0));
-    std::unique_ptr<GlContext> ctx;
-    try {
-        ctx = make_headless_context();
-    } catch (const std::exception& e) {
-        state.SkipWithError(e.what());
-        return;
-    }
-    Renderer r;
-    Offscreen target(w, h, samples);
-    Couple c = couple();
-    Image img;
-    double t = 0;
-    for (auto _ : state) {
-        Scene s = build_scene(c, t);
-        Camera cam = Camera::of(CameraPreset::Follow);
-        cam.target = s.focus;
-        target.bind();
-        r.draw(s, cam, w, h, true);
-        target.read(img);
-        benchmark::DoNotOptimize(img.rgba.data());
-        t += 1.0 / 30;
-    }
-    state.counters["frames/s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
-    state.SetLabel(ctx->describe());
-}
-
-void frame_overlapped(benchmark::State& state) {
-    const int w = 1280, h = 720, samples = int(state.range(0));
+    const bool overlapped = state.range(1) != 0;
     std::unique_ptr<GlContext> ctx;
     try {
         ctx = make_headless_context();
@@ -75,8 +50,12 @@ void frame_overlapped(benchmark::State& state) {
         cam.target = s.focus;
         target.bind();
         r.draw(s, cam, w, h, true);
-        target.start_read(i);
-        if (i > 0) target.finish_read(i - 1, img);
+        if (overlapped) {
+            target.start_read(i);
+            if (i > 0) target.finish_read(i - 1, img);
+        } else {
+            target.read(img);
+        }
         benchmark::DoNotOptimize(img.rgba.data());
         t += 1.0 / 30;
         ++i;
@@ -119,7 +98,13 @@ void png(benchmark::State& state) {
 
 } // namespace
 
-BENCHMARK(frame)->Arg(0)->Arg(4)->ArgName("samples")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
-BENCHMARK(frame_overlapped)->Arg(0)->ArgName("samples")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
+BENCHMARK(frame)
+    ->Args({0, 0})
+    ->Args({4, 0})
+    ->Args({0, 1})
+    ->ArgNames({"samples", "overlapped"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3);
 BENCHMARK(video_10s)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(2);
 BENCHMARK(png)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);

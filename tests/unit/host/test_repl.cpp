@@ -127,33 +127,27 @@ TEST_CASE("Tab completes globals, table fields and methods") {
     }
     Terminal t;
     REQUIRE(t.wait_for("> "));
-    t.send("string.fo\t");
-    CHECK(t.wait_for("string.format"));
-    t.send("('%d', 7)\n");  // the completed name is really on the line: it runs
-    CHECK(t.wait_for("7\r\n"));
-    REQUIRE(t.wait_for("> "));
+    // Types `typed` and Tab; the line must then show `completed`; `rest` finishes the line and
+    // the result printed must be `result` (so the completed name really is on the line).
+    auto complete = [&](const char* typed, const char* completed, const char* rest, const char* result) {
+        INFO("completing ", typed);
+        t.send(std::string(typed) + "\t");
+        CHECK(t.wait_for(completed));
+        t.send(std::string(rest) + "\n");
+        CHECK(t.wait_for(result));
+        REQUIRE(t.wait_for("> "));
+    };
+    complete("string.fo", "string.format", "('%d', 7)", "7\r\n");
     // A method of a value held in a global: its metatable's __index, with the "(" of a call.
     t.send("s = 'abc'\n");
     REQUIRE(t.wait_for("> "));
-    t.send("return s:up\t");
-    CHECK(t.wait_for("s:upper("));
-    t.send(")\n");
-    CHECK(t.wait_for("ABC\r\n"));
-    REQUIRE(t.wait_for("> "));
+    complete("return s:up", "s:upper(", ")", "ABC\r\n");
     // A method of a duet class whose __index is a function (fields beside methods).
     t.send("song = require('midi').load('media/songs/salsa.mid')\n");
     REQUIRE(t.wait_for("> "));
-    t.send("return song:ti\t");
-    CHECK(t.wait_for("song:time_at_beat("));
-    t.send("1)\n");
-    CHECK(t.wait_for("0.0\r\n"));
-    REQUIRE(t.wait_for("> "));
+    complete("return song:ti", "song:time_at_beat(", "1)", "0.0\r\n");
     // A global.
-    t.send("return type(ipai\t");
-    CHECK(t.wait_for("ipairs"));
-    t.send(")\n");
-    CHECK(t.wait_for("function\r\n"));
-    REQUIRE(t.wait_for("> "));
+    complete("return type(ipai", "ipairs", ")", "function\r\n");
     t.send("\x04");
     CHECK(t.exit_status() == 0);
 }

@@ -18,22 +18,9 @@
 
 namespace {
 
-// A stereo file: left 0.5, right -0.25 constant, so the mono mix is 0.125.
-void write_stereo(const std::string& path, int format, int rate, int frames) {
-    SF_INFO info{};
-    info.samplerate = rate;
-    info.channels = 2;
-    info.format = format;
-    SNDFILE* f = sf_open(path.c_str(), SFM_WRITE, &info);
-    REQUIRE_MESSAGE(f != nullptr, "libsndfile cannot write ", path, ": ", sf_strerror(nullptr));
-    std::vector<float> data(size_t(frames) * 2);
-    for (int i = 0; i < frames; ++i) { data[size_t(2 * i)] = 0.5f; data[size_t(2 * i + 1)] = -0.25f; }
-    sf_writef_float(f, data.data(), frames);
-    sf_close(f);
-}
-
-// A stereo 440 Hz tone, 0.5 left and 0.25 right in phase: the mono mix has RMS 0.375 / sqrt 2.
-void write_tone(const std::string& path, int format, int rate, int frames) {
+// A stereo file whose frame i is (left(i), right(i)).
+template <class Left, class Right>
+void write_stereo(const std::string& path, int format, int rate, int frames, Left left, Right right) {
     SF_INFO info{};
     info.samplerate = rate;
     info.channels = 2;
@@ -42,12 +29,22 @@ void write_tone(const std::string& path, int format, int rate, int frames) {
     REQUIRE_MESSAGE(f != nullptr, "libsndfile cannot write ", path, ": ", sf_strerror(nullptr));
     std::vector<float> data(size_t(frames) * 2);
     for (int i = 0; i < frames; ++i) {
-        float v = float(std::sin(2 * 3.14159265358979 * 440.0 * i / rate));
-        data[size_t(2 * i)] = 0.5f * v;
-        data[size_t(2 * i + 1)] = 0.25f * v;
+        data[size_t(2 * i)] = left(i);
+        data[size_t(2 * i + 1)] = right(i);
     }
     sf_writef_float(f, data.data(), frames);
     sf_close(f);
+}
+
+// Left 0.5, right -0.25 constant, so the mono mix is 0.125.
+void write_stereo(const std::string& path, int format, int rate, int frames) {
+    write_stereo(path, format, rate, frames, [](int) { return 0.5f; }, [](int) { return -0.25f; });
+}
+
+// A 440 Hz tone, 0.5 left and 0.25 right in phase: the mono mix has RMS 0.375 / sqrt 2.
+void write_tone(const std::string& path, int format, int rate, int frames) {
+    auto tone = [rate](int i) { return float(std::sin(2 * 3.14159265358979 * 440.0 * i / rate)); };
+    write_stereo(path, format, rate, frames, [&](int i) { return 0.5f * tone(i); }, [&](int i) { return 0.25f * tone(i); });
 }
 
 } // namespace
