@@ -31,3 +31,11 @@ set_tests_properties(e2e.quiet_audio PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 add_test(NAME e2e.view_regenerate
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_regenerate.sh $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e.view_regenerate PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The README's Lua examples run in order as one script and print what their `-->` comments say
+# (under Xvfb for viewer.show; skipped without a display).
+add_test(NAME e2e.readme_examples
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/unit/viewer/run_headless.sh $<TARGET_FILE:duet> tests/e2e/readme_examples.lua README.md
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e.readme_examples PROPERTIES ENVIRONMENT "${DUET_TEST_ENV}" LABELS no-sanitizer
+  SKIP_RETURN_CODE 77 TIMEOUT 600)
