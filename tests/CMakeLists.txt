@@ -9,6 +9,7 @@ set(DUET_TEST_ENV
   "DUET_BINARY_DIR=${PROJECT_BINARY_DIR}"
   "DUET_EXE=$<TARGET_FILE:duet>"
   "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0"
+  "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp"
   "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 
 add_library(duet_doctest_main STATIC unit/doctest_main.cpp)

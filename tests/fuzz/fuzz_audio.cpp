@@ -22,8 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         audio.mono = std::move(file.samples);
         audio.sample_rate = file.rate;
         audio.channels = file.file_channels;
-        // The tracker's cost grows with the length; a minute exercises every stage.
-        const size_t keep = size_t(60.0 * audio.sample_rate);
+        // The tracker's cost grows with the length; 20 s exercise every stage (tempo windows are 6 s).
+        const size_t keep = size_t(20.0 * audio.sample_rate);
         if (audio.mono.size() > keep) audio.mono.resize(keep);
         duet::Song song = duet::track_audio_song(audio, "fuzz.wav");
         for (const auto& beat : song.beats)

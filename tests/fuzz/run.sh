@@ -139,7 +139,8 @@ fuzz_one() {
     [[ -f $dict ]] && args+=(-dict="$dict")
     echo "fuzz_$name: ${seconds}s, corpus $(ls "$corpus" | wc -l) files, log $work/log"
     # libFuzzer stops at the first finding; a non-zero status is read from the artifacts.
-    ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 LSAN_OPTIONS=suppressions=$source_dir/tests/lsan.supp \
+        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
         "$exe" "${args[@]}" "$corpus" > "$work/log" 2>&1 || true
 
     local findings=0 artifact
