@@ -374,8 +374,10 @@ void append_vec(std::string& out, const glm::dvec3& v) {
 }
 } // namespace
 
-std::string format_bvh(const Motion& motion, int decimals) {
-    decimals = std::clamp(decimals, 0, 9);
+namespace {
+
+// The hierarchy and the MOTION header, up to the first frame.
+std::string bvh_header(const Motion& motion) {
     const Skeleton& s = motion.skeleton;
     if (s.joints.empty()) throw Error("format_bvh: the motion has no skeleton");
     std::string out = "HIERARCHY\n";
@@ -425,24 +427,50 @@ std::string format_bvh(const Motion& motion, int decimals) {
     auto r = std::to_chars(buf, buf + sizeof buf, motion.frame_time, std::chars_format::general, 9);
     out.append(buf, r.ptr);
     out += '\n';
-    std::vector<double> values(6);
-    for (int f = 0; f < motion.frames(); ++f) {
-        bool first = true;
-        for (int j = 0; j < s.size(); ++j) {
-            const Joint& joint = s.joints[size_t(j)];
-            channels_from_rotation(joint.channels, motion.rotation(f, j), values.data());
-            for (size_t c = 0; c < joint.channels.size(); ++c) {
-                double v = is_rotation(joint.channels[c]) ? values[c] : motion.root_positions[size_t(f)][axis_of(joint.channels[c])];
-                if (!first) out += ' ';
-                first = false;
-                append_number(out, v, decimals);
-            }
-        }
-        out += '\n';
-    }
     return out;
 }
 
-void write_bvh(const std::string& path, const Motion& motion, int decimals) { write_file_atomic(path, format_bvh(motion, decimals)); }
+// Frame f's line: every joint's channels in the hierarchy's order.
+void append_frame(std::string& out, const Motion& motion, int f, int decimals) {
+    const Skeleton& s = motion.skeleton;
+    double values[6];
+    bool first = true;
+    for (int j = 0; j < s.size(); ++j) {
+        const Joint& joint = s.joints[size_t(j)];
+        channels_from_rotation(joint.channels, motion.rotation(f, j), values);
+        for (size_t c = 0; c < joint.channels.size(); ++c) {
+            double v = is_rotation(joint.channels[c]) ? values[c] : motion.root_positions[size_t(f)][axis_of(joint.channels[c])];
+            if (!first) out += ' ';
+            first = false;
+            append_number(out, v, decimals);
+        }
+    }
+    out += '\n';
+}
+
+} // namespace
+
+std::string format_bvh(const Motion& motion, int decimals) {
+    decimals = std::clamp(decimals, 0, 9);
+    std::string out = bvh_header(motion);
+    for (int f = 0; f < motion.frames(); ++f) append_frame(out, motion, f, decimals);
+    return out;
+}
+
+void write_bvh(const std::string& path, const Motion& motion, int decimals) {
+    decimals = std::clamp(decimals, 0, 9);
+    AtomicFile file(path);
+    std::string out = bvh_header(motion);
+    // Frames go out about a megabyte at a time: a two-hour dance is never one string in memory.
+    for (int f = 0; f < motion.frames(); ++f) {
+        append_frame(out, motion, f, decimals);
+        if (out.size() >= (size_t(1) << 20)) {
+            file.write(out);
+            out.clear();
+        }
+    }
+    file.write(out);
+    file.commit();
+}
 
 } // namespace duet

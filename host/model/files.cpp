@@ -78,35 +78,56 @@ std::string read_file(const std::string& path, size_t limit) {
     return bytes;
 }
 
-void write_file_atomic(const std::string& path, std::string_view bytes) {
+AtomicFile::AtomicFile(const std::string& path) : path_(path) {
     check_output_path(path);
-    std::string temp = path + ".tmp-" + std::to_string(::getpid());
-    int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) throw Error(path + ": cannot write: " + std::strerror(errno));
+    temp_ = path + ".tmp-" + std::to_string(::getpid());
+    fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw Error(path + ": cannot write: " + std::strerror(errno));
+}
+
+AtomicFile::~AtomicFile() {
+    if (fd_ >= 0) {
+        ::close(fd_);
+        ::unlink(temp_.c_str());
+    }
+}
+
+void AtomicFile::fail(int error) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    ::unlink(temp_.c_str());
+    throw Error(path_ + ": cannot write: " + std::strerror(error));
+}
+
+void AtomicFile::write(std::string_view bytes) {
+    if (fd_ < 0) throw Error(path_ + ": cannot write: the file is already closed");
     const char* data = bytes.data();
     size_t left = bytes.size();
     while (left > 0) {
-        ssize_t n = ::write(fd, data, left);
+        ssize_t n = ::write(fd_, data, left);
         if (n < 0 && errno == EINTR) continue;
-        if (n < 0) {
-            int e = errno;
-            ::close(fd);
-            ::unlink(temp.c_str());
-            throw Error(path + ": cannot write: " + std::strerror(e));
-        }
+        if (n < 0) fail(errno);
         data += n;
         left -= size_t(n);
     }
-    if (::fsync(fd) != 0 || ::close(fd) != 0) {
-        int e = errno;
-        ::unlink(temp.c_str());
-        throw Error(path + ": cannot write: " + std::strerror(e));
+}
+
+void AtomicFile::commit() {
+    if (fd_ < 0) throw Error(path_ + ": cannot write: the file is already closed");
+    if (::fsync(fd_) != 0) fail(errno);
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0 || ::rename(temp_.c_str(), path_.c_str()) != 0) {
+        const int e = errno;
+        ::unlink(temp_.c_str());
+        throw Error(path_ + ": cannot write: " + std::strerror(e));
     }
-    if (::rename(temp.c_str(), path.c_str()) != 0) {
-        int e = errno;
-        ::unlink(temp.c_str());
-        throw Error(path + ": cannot write: " + std::strerror(e));
-    }
+}
+
+void write_file_atomic(const std::string& path, std::string_view bytes) {
+    AtomicFile file(path);
+    file.write(bytes);
+    file.commit();
 }
 
 } // namespace duet

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "duet/error.h"
 #include "duet/files.h"
@@ -19,6 +20,34 @@ TEST_CASE("write_file_atomic writes whole files and leaves no temporary behind")
     int entries = 0;
     for (auto& e : fs::directory_iterator(dir)) (void)e, ++entries;
     CHECK(entries == 1);
+    fs::remove_all(dir);
+}
+
+TEST_CASE("an AtomicFile written piece by piece appears whole on commit, and not at all without it") {
+    std::string dir = duet::test::temp_dir("files-pieces");
+    std::string path = dir + "/out.txt";
+    duet::write_file_atomic(path, "old");
+    {
+        duet::AtomicFile file(path);
+        file.write("new ");
+        file.write("bytes");
+        CHECK(duet::read_file(path) == "old");  // nothing shows before commit
+        file.commit();
+        CHECK_THROWS_AS(file.write("late"), duet::Error);
+    }
+    CHECK(duet::read_file(path) == "new bytes");
+    try {
+        duet::AtomicFile file(path);
+        file.write("half of it");
+        throw std::runtime_error("the producer failed");  // unwinding: no commit
+    } catch (const std::runtime_error&) {
+    }
+    CHECK(duet::read_file(path) == "new bytes");
+    int entries = 0;
+    for (auto& e : fs::directory_iterator(dir)) (void)e, ++entries;
+    CHECK(entries == 1);  // no temporary left behind either way
+    CHECK_THROWS_WITH_AS(duet::AtomicFile(dir + "/missing/out.txt"), doctest::Contains("missing/out.txt: cannot write"),
+                         duet::Error);
     fs::remove_all(dir);
 }
 

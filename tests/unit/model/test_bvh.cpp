@@ -159,6 +159,26 @@ TEST_CASE("BVH: every file in ../shared/mocap loads and round-trips to 1e-4 cm" 
     CHECK(files >= 18);
 }
 
+TEST_CASE("BVH: the file written a megabyte at a time holds exactly format_bvh's bytes") {
+    // Long enough to cross several 1 MB pieces, with a frame cut at each boundary.
+    Motion m = make_builtin_clips()[0].motion;
+    while (format_bvh(m, 6).size() < (size_t(3) << 20)) {
+        const int n = m.frames();
+        for (int f = 0; f < n; ++f) {
+            m.root_positions.push_back(m.root_positions[size_t(f)]);
+            for (int j = 0; j < m.skeleton.size(); ++j) {
+                const glm::dquat q = m.rotation(f, j);  // a copy: push_back may move the storage
+                m.rotations.push_back(q);
+            }
+        }
+    }
+    const std::string dir = test::temp_dir("bvh-pieces");
+    write_bvh(dir + "/long.bvh", m, 6);
+    CHECK(read_file(dir + "/long.bvh") == format_bvh(m, 6));
+    write_bvh(dir + "/short.bvh", make_builtin_clips()[1].motion, 2);
+    CHECK(read_file(dir + "/short.bvh") == format_bvh(make_builtin_clips()[1].motion, 2));
+}
+
 TEST_CASE("BVH: a file we write imports into Blender (where blender is installed)" * doctest::test_suite("needs_blender")) {
     if (std::system("command -v blender > /dev/null 2>&1") != 0) test::skip("blender is not installed");
     const std::string dir = test::temp_dir("blender");

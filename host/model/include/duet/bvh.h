@@ -28,7 +28,8 @@ Motion read_bvh(const std::string& path, const BvhOptions& options = {});
 // The BVH text of a motion, on its own channel layout; angles (degrees) and lengths with
 // `decimals` decimals (6 keeps world positions within 1e-4 cm). Deterministic (no locale).
 std::string format_bvh(const Motion& motion, int decimals = 6);
-// Writes format_bvh(motion, decimals) atomically.
+// Writes the bytes of format_bvh(motion, decimals) atomically, a megabyte at a time (no whole-file
+// string: a long song's motion is not held twice).
 void write_bvh(const std::string& path, const Motion& motion, int decimals = 6);
 
 // True when frame 0 looks like a T-pose (every non-root joint within 3 degrees of its rest

@@ -21,6 +21,26 @@ void note_input(const std::string& path);
 // Throws duet::Error when the path is an input of this run or cannot be written.
 void write_file_atomic(const std::string& path, std::string_view bytes);
 
+// The same for an output written piece by piece (a long song's BVH need not be one string in
+// memory first): the pieces go to a temporary file beside `path`, which commit() renames into
+// place; destroyed without commit() (an exception on the way), the temporary file is removed and
+// `path` is untouched. Throws duet::Error as write_file_atomic does.
+class AtomicFile {
+public:
+    explicit AtomicFile(const std::string& path);
+    ~AtomicFile();
+    AtomicFile(const AtomicFile&) = delete;
+    AtomicFile& operator=(const AtomicFile&) = delete;
+
+    void write(std::string_view bytes);
+    void commit();
+
+private:
+    void fail(int error);  // closes, removes the temporary file, throws
+    std::string path_, temp_;
+    int fd_ = -1;
+};
+
 // Throws duet::Error if writing `path` would overwrite an input of this run.
 void check_output_path(const std::string& path);
 
