@@ -26,14 +26,17 @@ struct DancerStep {
     int beat = 0;        // 1-based song beat
     double time = 0;     // touch-down
     const PlanStep* step = nullptr;
+    bool half = false;   // on the "and" after `beat` (PlanBeat::leader_and / partner_and)
 };
 
 // A move as danced: consecutive steps of one ParentMove with increasing MoveBeat.
 std::vector<std::vector<DancerStep>> split_into_moves(const std::vector<DancerStep>& steps) {
     std::vector<std::vector<DancerStep>> moves;
     for (const DancerStep& s : steps) {
-        const bool same = !moves.empty() && moves.back().back().step->move == s.step->move &&
-                          moves.back().back().step->move_beat < s.step->move_beat;
+        const DancerStep& last = moves.empty() ? s : moves.back().back();
+        const bool same = !moves.empty() && last.step->move == s.step->move &&
+                          (last.step->move_beat < s.step->move_beat ||
+                           (last.step->move_beat == s.step->move_beat && !last.half && s.half));
         if (!same) moves.emplace_back();
         moves.back().push_back(s);
     }
@@ -110,8 +113,12 @@ DancerFootplan convert_dancer(const std::string& dancer, const DancePlan& plan, 
     fp.duration = duration;
     std::vector<DancerStep> steps;
     for (const PlanBeat& b : plan.beats) {
-        const std::optional<PlanStep>& s = dancer == "leader" ? b.leader : b.partner;
+        const bool leader = dancer == "leader";
+        const std::optional<PlanStep>& s = leader ? b.leader : b.partner;
         if (s) steps.push_back({b.beat, clock.time(b), &*s});
+        // The "and" after the beat: half a beat on the song's clock.
+        const std::optional<PlanStep>& a = leader ? b.leader_and : b.partner_and;
+        if (a) steps.push_back({b.beat, clock.time(double(b.beat - 1) + 0.5), &*a, true});
     }
     FootPlacement feet[2] = {left, right};
     const std::vector<Placed> placed = place_steps(dancer, steps, feet, o, drifts);
@@ -122,7 +129,11 @@ DancerFootplan convert_dancer(const std::string& dancer, const DancePlan& plan, 
         s.foot = p.foot;
         s.f0 = p.f0, s.f1 = p.f1, s.sup = p.sup;
         s.touch_down = p.at.time;
-        const double before = clock.time(double(p.at.beat - 2));  // the previous beat
+        // The previous beat, or for a step on the "and" or just after one, the previous half
+        // beat: quick steps swing in half the time (about 0.12 s at 120 bpm with stance_ratio 0.5).
+        const bool quick = p.at.half || (i > 0 && placed[i - 1].at.half && placed[i - 1].at.beat == p.at.beat - 1);
+        const double at_beat = double(p.at.beat - 1) + (p.at.half ? 0.5 : 0.0);
+        const double before = clock.time(at_beat - (quick ? 0.5 : 1.0));
         s.start = i == 0 ? std::min(0.0, s.touch_down) : previous_touch;
         s.lift_off = std::clamp(before + o.stance_ratio * (s.touch_down - before), s.start, s.touch_down);
         s.beat = p.at.beat - 1;

@@ -35,11 +35,13 @@ function M.defaults()
   }
 end
 
-local function exists(path)
+-- Whether `path` can be opened for reading (scripts/dance.lua asks it too).
+function M.exists(path)
   local f = io.open(path, "rb")
   if f then f:close() return true end
   return false
 end
+local exists = M.exists
 
 -- The nearest folder above `path` that exists ("." for a relative path with none).
 local function existing_parent(path)
@@ -101,10 +103,13 @@ function M.load_inputs(opts)
   local t0 = duet.now()
   local danceplan = require "danceplan"
   local inputs = {}
-  inputs.song = M.load_song(opts.song)
   inputs.rules = danceplan.load_rules(opts.rules)
   inputs.moves = danceplan.load_moves(opts.moves)
-  if #inputs.song:beats() == 0 then error(("--song %s: no beats found in it"):format(opts.song), 0) end
+  -- The song as the dance hears it: the dance's tempo range and meter (duet.music).
+  inputs.song, inputs.music = require("duet.music").load_song(opts.song, inputs.rules:music(), {
+    bpm = opts.bpm, min_bpm = opts.min_bpm or opts["min-bpm"], max_bpm = opts.max_bpm or opts["max-bpm"],
+    strict = opts.strict })
+  M.check_song_length(inputs.song, inputs.rules, inputs.moves, opts.song)
   -- Rules and moves that do not fit each other (a move name misspelt in one of them, a moves
   -- file without moves) are the user's too: danceplan.generate would refuse them later.
   local errors = {}
@@ -118,6 +123,19 @@ function M.load_inputs(opts)
   inputs.db = M.database(opts.mocap)
   inputs.seconds = duet.now() - t0
   return inputs
+end
+
+-- A song with fewer beats than the dance's first move cannot be danced at all: the user's
+-- mistake (a wrong or empty file), refused before anything is written.
+function M.check_song_length(song, rules, moves, path)
+  local beats = #song:beats()
+  if beats == 0 then error(("--song %s: no beats found in it"):format(path), 0) end
+  local first = rules:moves()[1]
+  local ok, move = pcall(moves.move, moves, first)  -- a missing move is lint's to report
+  if ok and beats < move.beats then
+    error(("--song %s: %d beat%s (%.2f s), too short for the dance's first move %s (expected at least %d beats)")
+      :format(path, beats, beats == 1 and "" or "s", song.duration, first, move.beats), 0)
+  end
 end
 
 -- The .bvh files of a folder, sorted (so the database, and the result, never depend on the
@@ -213,7 +231,7 @@ function M.run(opts, log, inputs)
 
   inputs = inputs or M.load_inputs(opts)
   log(("%-28s %.2f s\n"):format(opts.mocap and "inputs (mocap steps) ..." or "inputs (built-in steps) ...", inputs.seconds))
-  r.song, r.db = inputs.song, inputs.db
+  r.song, r.db, r.music = inputs.song, inputs.db, inputs.music
   r.plan, r.rules, r.moves = stage(log, "danceplan", function()
     return M.plan { song = r.song, rules = inputs.rules, moves = inputs.moves, seed = opts.seed }
   end)

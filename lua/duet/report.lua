@@ -45,6 +45,12 @@ function M.markdown(r)
   w(("Song `%s`: %.1f s, %d beats, %.0f bpm at the start. Rules `%s`, moves `%s`, seed %d; example steps: %s.")
     :format(r.options.song, r.song.duration, #r.song:beats(), r.song.bpm, r.options.rules, r.options.moves,
       r.options.seed, r.options.mocap and ("the BVH clips in `" .. r.options.mocap .. "`") or "the built-in set"))
+  if r.music and (#r.music.lines > 0 or #r.music.warnings > 0) then
+    -- How the song was heard for this dance (duet.music): its tempo range, half or double time, meter.
+    w()
+    for _, l in ipairs(r.music.lines) do w(l) end
+    for _, l in ipairs(r.music.warnings) do w("**Warning:** " .. l) end
+  end
   w()
   w(("![a frame of the duet at %.1f s](duet.png)"):format(r.frame_time))
   w()

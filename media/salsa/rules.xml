@@ -11,7 +11,7 @@
      both dance TurnRight then Cumbia, a transition the graph did not have.
   Nothing else differs: names, order, sizes and the other counts are the appendix's.
 -->
-<DanceRules>
+<DanceRules Tempo="150-220" Meter="4/4">
 <MoveGraph Nodes="6">
 <Move Type="Mambo" Active="True" IK="On" Edges="6" Matches="1">
 <Edges>

@@ -4,7 +4,7 @@
   Moves of 6 beats (the boxes) and 3 beats (the hesitations) mix, and there are three time
   groups, not salsa's four. UnderarmTurn is defined but not Active: generation never uses it.
 -->
-<DanceRules>
+<DanceRules Tempo="130-200" Meter="3/4">
 <MoveGraph Nodes="5">
 <Move Type="Box" Active="True" IK="On" Edges="3" Matches="1">
 <Edges>

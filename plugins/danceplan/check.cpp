@@ -79,7 +79,7 @@ public:
                 if (node >= 0) error(b, "leader move " + l.move + ": no such leader move in " + m_.moves->path);
             } else {
                 bool ik = node < 0 || rules_.graph[size_t(node)].ik;
-                compare(b, "leader", l, *lm, ik);
+                compare(b, "leader", l, b.leader_and, *lm, ik);
             }
             if (b.partner) partner(b, l, node, ik_on(node), starts_move(prev_partner, *b.partner));
             prev = &l, prev_move = lm, prev_node = node;
@@ -113,7 +113,8 @@ private:
         return std::find(e.begin(), e.end(), b) != e.end() || combo_first_.count(b) || combo_pairs_.count({a, b});
     }
 
-    void compare(const PlanBeat& b, const char* who, const PlanStep& s, const Move& move, bool ik) {
+    void compare(const PlanBeat& b, const char* who, const PlanStep& s, const std::optional<PlanStep>& and_step,
+                 const Move& move, bool ik) {
         if (s.move_beat < 1 || s.move_beat > move.beats) {
             error(b, std::string(who) + " MoveBeat=" + std::to_string(s.move_beat) + " does not fit " + move.type + " of Beats=" +
                          std::to_string(move.beats));
@@ -124,6 +125,17 @@ private:
         if (!same_step(s, want))
             error(b, std::string(who) + " step " + describe(s) + " differs from " + move.type + " beat " +
                          std::to_string(s.move_beat) + " in " + m_.moves->path + ": " + describe(want));
+        // The step on the "and" after the beat: there exactly when the move has one.
+        std::optional<PlanStep> want_and = resolve_and_step(move, s.move_beat);
+        if (want_and && !ik) want_and->ik = IKState{};
+        const std::string half = std::to_string(s.move_beat) + ".5";
+        if (want_and && !and_step)
+            error(b, std::string(who) + " has no step on beat " + half + " of " + move.type + " (expected " + describe(*want_and) + ")");
+        else if (!want_and && and_step)
+            error(b, std::string(who) + " step " + describe(*and_step) + " on beat " + half + ", where " + move.type + " has none");
+        else if (want_and && !same_step(*and_step, *want_and))
+            error(b, std::string(who) + " step " + describe(*and_step) + " differs from " + move.type + " beat " + half + " in " +
+                         m_.moves->path + ": " + describe(*want_and));
     }
 
     // The partner step; the partner move itself is judged once, where it starts.
@@ -143,7 +155,7 @@ private:
         }
         if (p.move_beat != l.move_beat)
             error(b, "partner MoveBeat=" + std::to_string(p.move_beat) + " differs from the leader's " + std::to_string(l.move_beat));
-        compare(b, "partner", p, *pm, ik);
+        compare(b, "partner", p, b.partner_and, *pm, ik);
     }
 
     const DancePlan& plan_;

@@ -97,9 +97,13 @@ private:
             pb.time = micro(song_.beats[size_t(pos_ + b - 1)].time);
             pb.leader = resolve_step(lm, b);
             if (pm && b <= pm->beats) pb.partner = resolve_step(*pm, b);
+            pb.leader_and = resolve_and_step(lm, b);
+            if (pm && b <= pm->beats) pb.partner_and = resolve_and_step(*pm, b);
             if (!mm.rule->ik) {
                 pb.leader->ik = IKState{};
                 if (pb.partner) pb.partner->ik = IKState{};
+                if (pb.leader_and) pb.leader_and->ik = IKState{};
+                if (pb.partner_and) pb.partner_and->ik = IKState{};
             }
             plan_.beats.push_back(std::move(pb));
         }

@@ -17,11 +17,13 @@ const char* group_name(MoveGroup g) {
     return "Leader";
 }
 
-PlanStep resolve_step(const Move& move, int beat) {
+namespace {
+
+PlanStep resolve(const Move& move, int beat, const MoveStep* m) {
     PlanStep s;
     s.move = move.type;
     s.move_beat = beat;
-    if (const MoveStep* m = move.step(beat)) {
+    if (m) {
         s.foot = m->foot;
         // + 0.0 turns a -0 (direction -1 times size 0) into 0, so files never show "-0".
         s.x = m->dir_x * m->override_x.value_or(move.size_x) + 0.0;
@@ -30,6 +32,16 @@ PlanStep resolve_step(const Move& move, int beat) {
         s.ik = m->ik;
     }
     return s;
+}
+
+} // namespace
+
+PlanStep resolve_step(const Move& move, int beat) { return resolve(move, beat, move.step(beat)); }
+
+std::optional<PlanStep> resolve_and_step(const Move& move, int beat) {
+    const MoveStep* m = move.and_step(beat);
+    if (!m) return std::nullopt;
+    return resolve(move, beat, m);
 }
 
 const Move* MoveSet::find(std::string_view type) const {
@@ -92,12 +104,22 @@ MoveStep read_step(const XmlFile& f, const XMLElement& e, const Move& move) {
         f.fail(e, "Rot=\"" + format_number(s.rot) + "\" is outside (-180, 180] degrees");
     const char* beat = e.Attribute("Beat");
     if (!beat) f.fail(e, "missing attribute Beat");
-    if (!parse_integer(beat, n))
-        f.fail(e, std::string("Beat=\"") + beat + "\" is not an integer (expected 1.." + std::to_string(move.beats) + ")");
-    if (n < 1 || n > move.beats)
-        f.fail(e, std::string("Beat=\"") + beat + "\" does not fit move " + move.type + " of Beats=\"" +
-                      std::to_string(move.beats) + "\" (expected 1.." + std::to_string(move.beats) + ")");
+    // A whole beat, or the "and" after one (N.5): the only subdivision the formats know.
+    const std::string_view text(beat);
+    const bool half = text.size() > 2 && text.substr(text.size() - 2) == ".5";
+    if (!parse_integer(half ? text.substr(0, text.size() - 2) : text, n))
+        f.fail(e, std::string("Beat=\"") + beat + "\" is neither a whole beat nor a half beat (expected 1.." +
+                      std::to_string(move.beats) + ", or N.5 for the \"and\" after beat N)");
+    const std::string fits = std::string("Beat=\"") + beat + "\" does not fit move " + move.type + " of Beats=\"" +
+                             std::to_string(move.beats) + "\" ";
+    if (!half && (n < 1 || n > move.beats)) f.fail(e, fits + "(expected 1.." + std::to_string(move.beats) + ")");
+    if (half && (n < 1 || n >= move.beats))
+        f.fail(e, fits + "(expected a half beat from 1.5 to " + std::to_string(move.beats - 1) +
+                      ".5: the last step is on the move's last beat, and the \"and\" after it belongs to the next move)");
     s.beat = int(n);
+    s.half = half;
+    if (half && s.foot == kFootNone)
+        f.fail(e, std::string("Foot=\"2\" on Beat=\"") + beat + "\" (expected 0 = left or 1 = right: a half beat without a step needs no <Step>)");
     bool have_override = false, have_ik = false;
     f.for_each_child(e, {"Override", "IK"}, [&](const XMLElement& c) {
         if (std::string_view(c.Name()) == "Override") {
@@ -129,12 +151,19 @@ Move read_move(const XmlFile& f, const XMLElement& e, MoveGroup group) {
     m.size_z = size_attribute(f, e, "SizeZ");
     m.beats = f.integer(e, "Beats", 1, kMaxMoveBeats);
     m.step_at_beat.assign(size_t(m.beats) + 1, -1);
+    m.and_at_beat.assign(size_t(m.beats) + 1, -1);
+    // Beats in half beats, for ordering: 2 * beat, + 1 on the "and".
+    auto halves = [](const MoveStep& s) { return 2 * s.beat + (s.half ? 1 : 0); };
+    auto name = [](const MoveStep& s) { return std::to_string(s.beat) + (s.half ? ".5" : ""); };
     f.for_each_child(e, {"Step"}, [&](const XMLElement& c) {
         MoveStep s = read_step(f, c, m);
-        if (!m.steps.empty() && s.beat <= m.steps.back().beat)
-            f.fail(c, "Beat=\"" + std::to_string(s.beat) + "\" does not follow Beat=\"" +
-                          std::to_string(m.steps.back().beat) + "\" (expected steps in increasing beat order, one per beat)");
-        m.step_at_beat[s.beat] = int(m.steps.size());
+        if (!m.steps.empty() && s.half && halves(s) == halves(m.steps.back()))
+            f.fail(c, "a second step on Beat=\"" + name(s) + "\" (first on line " + std::to_string(m.steps.back().line) +
+                          "; expected one step per beat or half beat)");
+        if (!m.steps.empty() && halves(s) <= halves(m.steps.back()))
+            f.fail(c, "Beat=\"" + name(s) + "\" does not follow Beat=\"" + name(m.steps.back()) +
+                          "\" (expected steps in increasing beat order, one per beat)");
+        (s.half ? m.and_at_beat : m.step_at_beat)[size_t(s.beat)] = int(m.steps.size());
         m.steps.push_back(std::move(s));
     });
     if (m.steps.empty()) f.fail(e, "move " + m.type + " has no <Step> (expected its steps, the last on Beat=\"" + std::to_string(m.beats) + "\")");

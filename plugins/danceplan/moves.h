@@ -20,6 +20,7 @@ struct MoveStep {
     int dir_x = 0, dir_z = 0;          // each -1, 0 or 1
     double rot = 0;                    // degrees, (-180, 180]
     int beat = 1;                      // 1..Beats of its move
+    bool half = false;                 // on the "and" after `beat` (Beat="4.5"), before Beats
     std::optional<double> override_x;  // <Override X>: replaces SizeX for this step
     std::optional<double> override_z;
     IKState ik;                        // <IK>, or IKHand::None without one
@@ -36,12 +37,18 @@ struct Move {
     int beats = 1;
     std::vector<MoveStep> steps;    // strictly increasing beats, the last one on `beats`
     std::vector<int> step_at_beat;  // index into steps for beats 1..beats (slot 0 unused), -1: none
+    std::vector<int> and_at_beat;   // the same for the half beats after beats 1..beats-1
     int line = 0;
 
     // The step on a 1-based beat of the move, or nullptr when the move has none there.
     const MoveStep* step(int beat) const {
         if (beat < 1 || beat > beats || step_at_beat[beat] < 0) return nullptr;
         return &steps[step_at_beat[beat]];
+    }
+    // The step on the "and" after a 1-based beat, or nullptr.
+    const MoveStep* and_step(int beat) const {
+        if (beat < 1 || beat >= beats || and_at_beat[beat] < 0) return nullptr;
+        return &steps[and_at_beat[beat]];
     }
     bool for_leader() const { return group != MoveGroup::Partner; }
     bool for_partner() const { return group != MoveGroup::Leader; }
@@ -50,6 +57,8 @@ struct Move {
 // The plan step a move's step becomes: coordinates multiplied out, IK copied. A beat of the
 // move without a <Step> is a null step (Foot 2) of the same move.
 PlanStep resolve_step(const Move& move, int beat);
+// The plan step on the "and" after `beat`, when the move has one there (no null steps on halves).
+std::optional<PlanStep> resolve_and_step(const Move& move, int beat);
 
 struct MoveSet {
     std::string path;

@@ -46,7 +46,9 @@ public:
         s.move_beat = f_.integer(e, "MoveBeat", 1, kMaxMoveBeats);
         read_step_body(f_, e, s, false);
         b.leader = std::move(s);
-        f_.for_each_child(e, {"PartnerStep"}, [&](const XMLElement& p) {
+        f_.for_each_child(e, {"PartnerStep", "AndStep", "PartnerAndStep"}, [&](const XMLElement& p) {
+            const std::string_view name = p.Name();
+            if (name != "PartnerStep") return and_step(b, p, name == "AndStep");
             if (b.partner) f_.fail(p, "second <PartnerStep> on beat " + std::to_string(b.beat) + " (expected at most one)");
             f_.check_attributes(p, {"ParentMove", "Foot", "X", "Z", "Rot", "IK", "IKTarget", "IKGrip", "MoveBeat"});
             PlanStep ps;
@@ -54,6 +56,23 @@ public:
             read_step_body(f_, p, ps, false);
             b.partner = std::move(ps);
         });
+        if (b.partner_and && !b.partner)
+            f_.fail(e, "<PartnerAndStep> on beat " + std::to_string(b.beat) + " without a <PartnerStep> (expected the partner's step on the beat first)");
+        if (b.leader_and) b.leader_and->move_beat = b.leader->move_beat;
+        if (b.partner_and) b.partner_and->move_beat = b.partner->move_beat;
+    }
+
+    // <AndStep> (the leader's) or <PartnerAndStep>: the step on the "and" after the beat, of the
+    // same move and MoveBeat as the beat's step; a real step (Foot 0 or 1).
+    void and_step(PlanBeat& b, const XMLElement& p, bool leader) {
+        std::optional<PlanStep>& slot = leader ? b.leader_and : b.partner_and;
+        if (slot) f_.fail(p, "second <" + std::string(p.Name()) + "> on beat " + std::to_string(b.beat) + " (expected at most one)");
+        f_.check_attributes(p, {"ParentMove", "Foot", "X", "Z", "Rot", "IK", "IKTarget", "IKGrip"});
+        f_.for_each_child(p, {}, [](const XMLElement&) {});
+        PlanStep s;
+        read_step_body(f_, p, s, false);
+        if (s.foot == kFootNone) f_.fail(p, "Foot=\"2\" (expected 0 = left or 1 = right: a half beat without a step is left out)");
+        slot = std::move(s);
     }
 
     void partner_alone(const XMLElement& e) {
@@ -185,6 +204,20 @@ void time(std::string& out, const PlanBeat& b) {
     if (b.time) attr(out, "Time", *b.time);
 }
 
+// The steps on the "and" after a beat, inside its <LeaderStep>.
+void and_steps(std::string& out, const PlanBeat& b) {
+    const std::pair<const char*, const std::optional<PlanStep>*> both[] = {{"AndStep", &b.leader_and}, {"PartnerAndStep", &b.partner_and}};
+    for (const auto& [name, step] : both) {
+        if (!*step) continue;
+        out += "<";
+        out += name;
+        step_body(out, **step);
+        if ((*step)->ik.hand != IKHand::None) attr_int(out, "IK", int((*step)->ik.hand));
+        ik_target(out, **step);
+        out += " />\n";
+    }
+}
+
 } // namespace
 
 std::string save_plan(const DancePlan& plan) {
@@ -211,17 +244,22 @@ std::string save_plan(const DancePlan& plan) {
             if (l.ik.hand != IKHand::None) attr_int(out, "IK", int(l.ik.hand));
             ik_target(out, l);
             time(out, b);
-            if (!b.partner) {
+            if (!b.partner && !b.leader_and) {
                 out += " />\n";
                 continue;
             }
-            out += ">\n<PartnerStep";
-            const PlanStep& p = *b.partner;
-            step_body(out, p);
-            attr_int(out, "IK", int(p.ik.hand));
-            ik_target(out, p);
-            if (p.move_beat != l.move_beat) attr_int(out, "MoveBeat", p.move_beat);
-            out += " />\n</LeaderStep>\n";
+            out += ">\n";
+            if (b.partner) {
+                out += "<PartnerStep";
+                const PlanStep& p = *b.partner;
+                step_body(out, p);
+                attr_int(out, "IK", int(p.ik.hand));
+                ik_target(out, p);
+                if (p.move_beat != l.move_beat) attr_int(out, "MoveBeat", p.move_beat);
+                out += " />\n";
+            }
+            and_steps(out, b);
+            out += "</LeaderStep>\n";
         } else if (b.partner) {
             const PlanStep& p = *b.partner;
             out += "<PartnerStep";

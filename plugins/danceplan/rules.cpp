@@ -103,7 +103,9 @@ Rules load_rules(std::string_view bytes, const std::string& path) {
     XmlFile f(bytes, path, "DanceRules");
     Rules r;
     r.path = path;
-    f.check_attributes(f.root(), {});
+    f.check_attributes(f.root(), {"Tempo", "Meter", "Count"});
+    r.music = read_music(f, f.root());
+    r.line = f.root().GetLineNum();
     bool seen_graph = false, seen_combinations = false;
     f.for_each_child(f.root(), {"MoveGraph", "Combinations"}, [&](const XMLElement& section) {
         bool is_graph = std::string_view(section.Name()) == "MoveGraph";

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "music.h"
 #include "problem.h"
 
 namespace duet::danceplan {
@@ -55,6 +56,8 @@ struct Rules {
     std::map<std::string, int, std::less<>> by_type;
     std::vector<Category> categories;          // in file order
     std::vector<Problem> problems;             // warnings found while reading (counts)
+    DanceMusic music;                          // the root's Tempo, Meter, Count (music.h)
+    int line = 0;                              // the root element's line
 
     const GraphMove* find(std::string_view type) const;
     int index(std::string_view type) const;     // -1 when absent

@@ -26,18 +26,18 @@ void push_step(lua_State* L, const PlanStep& s) {
     lua::set_field(L, "ik_target", s.ik.target);
 }
 
-// {beat, time, leader = {...} or nil, partner = {...} or nil}
+// {beat, time, leader = {...} or nil, partner = {...} or nil, leader_and, partner_and = the
+// steps on the "and" after the beat, or nil}
 void push_beat(lua_State* L, const DancePlan& plan, const PlanBeat& b) {
-    lua_createtable(L, 0, 4);
+    lua_createtable(L, 0, 6);
     lua::set_field(L, "beat", b.beat);
     lua::set_field(L, "time", plan.time_of(b));
-    if (b.leader) {
-        push_step(L, *b.leader);
-        lua_setfield(L, -2, "leader");
-    }
-    if (b.partner) {
-        push_step(L, *b.partner);
-        lua_setfield(L, -2, "partner");
+    const std::pair<const char*, const std::optional<PlanStep>*> steps[] = {
+        {"leader", &b.leader}, {"partner", &b.partner}, {"leader_and", &b.leader_and}, {"partner_and", &b.partner_and}};
+    for (const auto& [name, step] : steps) {
+        if (!*step) continue;
+        push_step(L, **step);
+        lua_setfield(L, -2, name);
     }
 }
 

@@ -48,6 +48,23 @@ int names_of(lua_State* L, bool edges) {
 int w_Rules_edges(lua_State* L) { return names_of(L, true); }
 int w_Rules_matches(lua_State* L) { return names_of(L, false); }
 
+// rules:music(): the dance's music as its root declares it, { min_bpm, max_bpm, numerator,
+// denominator, count, line }; a field the file leaves out is nil (docs/formats.md, "Rules").
+int w_Rules_music(lua_State* L) {
+    return lua::guard(L, [&] {
+        const Rules& r = self(L);
+        const DanceMusic& m = r.music;
+        lua_createtable(L, 0, 6);
+        if (m.min_bpm) lua::set_field(L, "min_bpm", *m.min_bpm);
+        if (m.max_bpm) lua::set_field(L, "max_bpm", *m.max_bpm);
+        if (m.numerator) lua::set_field(L, "numerator", *m.numerator);
+        if (m.denominator) lua::set_field(L, "denominator", *m.denominator);
+        if (m.count) lua::set_field(L, "count", *m.count);
+        lua::set_field(L, "line", r.line);
+        return 1;
+    });
+}
+
 int w_Rules_path(lua_State* L) {
     return lua::guard(L, [&] {
         lua_pushstring(L, self(L).path.c_str());
@@ -66,7 +83,7 @@ int w_Rules_tostring(lua_State* L) {
 
 const luaL_Reg kMethods[] = {
     {"moves", w_Rules_moves}, {"categories", w_Rules_categories}, {"edges", w_Rules_edges},
-    {"matches", w_Rules_matches}, {"path", w_Rules_path}, {nullptr, nullptr},
+    {"matches", w_Rules_matches}, {"music", w_Rules_music}, {"path", w_Rules_path}, {nullptr, nullptr},
 };
 
 } // namespace

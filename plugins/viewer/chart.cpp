@@ -169,9 +169,12 @@ void panel(Drawing& d, const Group& g, float px, float py, const Layout& l, cons
         d.polygon(pts, of(p->dancer, 150), of(p->dancer), 1, "step", attr);
     }
     // Numbers after all prints, so none is hidden under a later footprint.
+    // A dancer's second footprint on one beat is the step on its "and" (a half-beat step): "4&".
+    std::map<std::pair<int, int>, int> on_beat;
     for (const Footprint* p : g.steps) {
         glm::vec2 c = map({float(p->x), float(p->z)});
-        d.text({c.x, c.y + 4}, std::to_string(p->beat), kInk, 13, true, "beat");
+        const bool half = on_beat[{int(p->dancer), p->beat}]++ > 0;
+        d.text({c.x, c.y + 4}, std::to_string(p->beat) + (half ? "&" : ""), kInk, 13, true, "beat");
     }
     if (g.steps.empty()) d.text({px + o.panel * 0.5f, py + kHeader + o.panel * 0.5f}, "no steps", kFaint, 13, true);
 }

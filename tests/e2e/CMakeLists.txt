@@ -31,3 +31,8 @@ set_tests_properties(e2e.quiet_audio PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 add_test(NAME e2e.view_regenerate
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_regenerate.sh $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e.view_regenerate PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The dance job for every dance in media/ (no video), and its refusals of bad music.
+add_test(NAME e2e.dances
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dances.sh $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e.dances PROPERTIES LABELS no-sanitizer TIMEOUT 900)

@@ -85,6 +85,19 @@ void BM_whole_song(benchmark::State& state) {
     report(state);
 }
 
+// The same song under the slowest prior a dance in media/ declares (cha-cha's Tempo="100-140"):
+// slower candidate tempi mean longer autocorrelation lags, the tracker's costliest case.
+void BM_whole_song_slow_prior(benchmark::State& state) {
+    duet::AudioOptions options;
+    options.min_bpm = 100;
+    options.max_bpm = 140;
+    for (auto _ : state) {
+        if (input().wav.empty()) benchmark::DoNotOptimize(duet::track_audio_song(input().audio, "synthetic", options));
+        else benchmark::DoNotOptimize(duet::load_audio_song(input().wav, options));
+    }
+    report(state);
+}
+
 } // namespace
 
 BENCHMARK(BM_decode)->Unit(benchmark::kMillisecond);
@@ -92,4 +105,5 @@ BENCHMARK(BM_onsets)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_tempo)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_beats)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_whole_song)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_whole_song_slow_prior)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

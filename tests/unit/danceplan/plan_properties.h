@@ -64,7 +64,7 @@ inline void check_plan_properties(const DancePlan& p, const Rules& r, const Move
             REQUIRE(step->move_beat <= mv->beats);
             const MoveStep* ms = nullptr;
             for (const MoveStep& s : mv->steps)
-                if (s.beat == step->move_beat) ms = &s;
+                if (s.beat == step->move_beat && !s.half) ms = &s;
             if (!ms) {
                 REQUIRE(step->foot == kFootNone);
                 continue;
@@ -77,6 +77,20 @@ inline void check_plan_properties(const DancePlan& p, const Rules& r, const Move
             REQUIRE(step->ik.hand == (ik_on ? ms->ik.hand : IKHand::None));
         }
         if (b.partner) REQUIRE(b.partner->move_beat == b.leader->move_beat);
+        // The steps on the "and": there exactly where the move has a half-beat step, as written.
+        for (int who = 0; who < 2; ++who) {
+            const auto& step = who == 0 ? b.leader : b.partner;
+            const auto& half = who == 0 ? b.leader_and : b.partner_and;
+            if (!step) continue;
+            const MoveStep* ms = m.find(step->move)->and_step(step->move_beat);
+            REQUIRE(bool(half) == bool(ms));
+            if (!ms) continue;
+            REQUIRE(half->foot == ms->foot);
+            REQUIRE(half->move_beat == step->move_beat);
+            REQUIRE(half->x == ms->dir_x * (ms->override_x ? *ms->override_x : m.find(step->move)->size_x));
+            REQUIRE(half->z == ms->dir_z * (ms->override_z ? *ms->override_z : m.find(step->move)->size_z));
+            REQUIRE(half->rot == ms->rot);
+        }
     }
 
     // Moves are whole: within a move, MoveBeat counts 1..Beats and the partner move stays.

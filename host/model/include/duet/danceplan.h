@@ -68,10 +68,15 @@ struct PlanBeat {
     std::optional<double> time;   // seconds from the start of the song (our files' Time)
     std::optional<PlanStep> leader;
     std::optional<PlanStep> partner;
+    // The steps on the "and" after this beat (half a beat later; a moves file's Beat="4.5"), of
+    // the same move and MoveBeat as the beat's own step; absent for most beats.
+    std::optional<PlanStep> leader_and;
+    std::optional<PlanStep> partner_and;
     int line = 0;                 // where it was read from (0: made in memory); not compared
 
     bool operator==(const PlanBeat& o) const {
-        return beat == o.beat && time == o.time && leader == o.leader && partner == o.partner;
+        return beat == o.beat && time == o.time && leader == o.leader && partner == o.partner &&
+               leader_and == o.leader_and && partner_and == o.partner_and;
     }
 };
 
