@@ -37,6 +37,8 @@ function M.range(dance, opts)
     return opts.bpm * (1 - BPM_SLACK), opts.bpm * (1 + BPM_SLACK), "--bpm"
   end
   local lo, hi = opts.min_bpm or dance.min_bpm, opts.max_bpm or dance.max_bpm
+  -- One bound alone (--min-bpm without a dance Tempo): the other is the tracker's limit.
+  if lo or hi then lo, hi = lo or 20, hi or 600 end
   if lo and hi and not (lo < hi) then
     error(("tempo range %s-%s bpm runs backwards (expected --min-bpm below --max-bpm, and within the dance's Tempo when only one is given)")
       :format(lo, hi), 0)

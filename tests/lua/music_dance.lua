@@ -33,7 +33,11 @@ song, notes = music.load_song(salsa_song, bachata, { min_bpm = 160, max_bpm = 19
 assert(#notes.warnings == 0, table.concat(notes.warnings, "\n"))
 assert(not pcall(music.load_song, salsa_song, bachata, { min_bpm = 190, max_bpm = 160 }))
 assert(not pcall(music.range, {}, { bpm = 5 }))
-local lo, hi = music.range(bachata, { bpm = 124 })
+local lo, hi = music.range({}, { min_bpm = 100 })
+assert(lo == 100 and hi == 600)
+song, notes = music.load_song(salsa_song, {}, { max_bpm = 100 })
+assert(contains(notes.lines, "danced at half time"), table.concat(notes.lines, "\n"))
+lo, hi = music.range(bachata, { bpm = 124 })
 assert(lo < 124 and hi > 124 and hi - lo < 12)
 
 -- The waltz on a 4/4 song: a warning naming the rules' Meter line; an error with strict.
