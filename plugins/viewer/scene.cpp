@@ -185,8 +185,12 @@ Scene build_scene(const Couple& c, double t, const SceneOptions& o) {
                 else if (!next) next = &p;
             }
             bool any = false;
+            int last_beat = -1;  // a second print on one beat is the step on its "and": "4&"
             for (const Footprint& p : c.prints.steps) {
-                if (int(p.dancer) != d || p.time < from || p.time > to) continue;
+                if (int(p.dancer) != d) continue;
+                const bool half = p.beat == last_beat;
+                last_beat = p.beat;
+                if (p.time < from || p.time > to) continue;
                 any = true;
                 FloorPrint fp{p, PrintState::Future, s.palette.of(p.dancer), 0.45f};
                 if (&p == current) fp.state = PrintState::Current, fp.alpha = 1.0f;
@@ -195,7 +199,7 @@ Scene build_scene(const Couple& c, double t, const SceneOptions& o) {
                 s.prints.push_back(fp);
                 if (o.labels) {
                     glm::vec3 col = fp.state == PrintState::Current ? glm::vec3(1.0f) : glm::vec3(0.9f);
-                    s.labels.push_back({glm::vec3(float(p.x), 1.0f, float(p.z)), std::to_string(p.beat), col});
+                    s.labels.push_back({glm::vec3(float(p.x), 1.0f, float(p.z)), std::to_string(p.beat) + (half ? "&" : ""), col});
                 }
             }
             if (!any && current == nullptr) {
