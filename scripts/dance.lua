@@ -4,8 +4,8 @@
 --   duet scripts/dance.lua --dance cha-cha [--song F] [any option of scripts/salsa.lua]
 --
 -- --dance NAME picks media/NAME/rules.xml and media/NAME/moves.xml, and media/songs/NAME.mid as
--- the song when that exists (the waltz has none: it dances to the salsa song unless --song says
--- otherwise, and says its meter does not fit). --rules, --moves and --song still override.
+-- the song (the salsa song for a dance without one of its own). --rules, --moves and --song
+-- still override.
 -- The options and the run are duet.job's (lua/duet/job.lua), shared with scripts/salsa.lua.
 local job = require "duet.job"
 local pipeline = require "duet.pipeline"

@@ -1,9 +1,9 @@
--- make_latin.lua: writes the songs of the cha-cha, bachata and merengue dances with the midi
--- plug-in's writer, as make_salsa.lua writes salsa's. Each is 4/4 with Intro, Beginning, Middle
+-- make_latin.lua: writes the songs of the cha-cha, bachata, merengue and waltz dances with the midi
+-- plug-in's writer, as make_salsa.lua writes salsa's. Each is 4/4 (the waltz 3/4) with Intro, Beginning, Middle
 -- and Ending markers (the dances' rule categories), a tempo step up at the Middle and a slowing
 -- over the last two bars, so that the songs test the beat tracker on tempo changes too.
 --
---   build/bin/duet media/songs/make_latin.lua cha-cha|bachata|merengue [out.mid]
+--   build/bin/duet media/songs/make_latin.lua cha-cha|bachata|merengue|waltz [out.mid]
 --
 -- cha-cha  (~120 bpm): cowbell on every beat, guiro, conga tumbao, the piano on 1 and the "and"
 --          of 2 and 4, bass on 1 and 3, the "cha-cha" (4 and 1) on the timbales.
@@ -11,6 +11,8 @@
 --          on 4 stays quiet), nylon guitar arpeggios in eighths.
 -- merengue (~130 bpm): guira on every eighth, tambora on every beat with its rim fill, bass on
 --          every beat, piano offbeat chords, accordion on 1 and 3.
+-- waltz    (~156 bpm, 3/4): bass on 1, piano chords on 2 and 3, a shaker on every beat, the
+--          strings' melody note on 1.
 -- Deterministic: the same arguments always write the same bytes.
 local midi = require "midi"
 
@@ -18,19 +20,21 @@ local STYLES = {
   ["cha-cha"] = { tempo = 120, middle = 124, key = "G", bars = { 4, 16, 20, 4 } },
   bachata = { tempo = 128, middle = 132, key = "A", bars = { 4, 16, 24, 4 } },
   merengue = { tempo = 130, middle = 134, key = "C", bars = { 4, 16, 24, 4 } },
+  waltz = { tempo = 156, middle = 162, key = "G", bars = { 4, 16, 32, 4 }, meter = 3 },
 }
 
 local style_name = arg and arg[1]
 local style = STYLES[style_name or ""]
 if not style then
-  io.stderr:write("usage: duet media/songs/make_latin.lua cha-cha|bachata|merengue [out.mid]\n")
+  io.stderr:write("usage: duet media/songs/make_latin.lua cha-cha|bachata|merengue|waltz [out.mid]\n")
   os.exit(2)
 end
 local out = (arg and arg[2]) or ("media/songs/" .. style_name .. ".mid")
 
 local PPQ = 480
 local E = PPQ // 2
-local BAR = 4 * PPQ
+local METER = style.meter or 4
+local BAR = METER * PPQ
 local s = midi.new { ppq = PPQ }
 local CHORDS, BASS, PERC, LEAD = 2, 3, 4, 5
 local CHORDS_CH, BASS_CH, DRUM_CH, LEAD_CH = 1, 2, 10, 3
@@ -41,7 +45,7 @@ s:track_name(PERC, "percussion")
 s:track_name(LEAD, "lead")
 s:program(CHORDS, CHORDS_CH, 0, style_name == "bachata" and 24 or 0)  -- nylon guitar or piano
 s:program(BASS, BASS_CH, 0, style_name == "bachata" and 33 or 32)     -- electric or acoustic bass
-s:program(LEAD, LEAD_CH, 0, style_name == "merengue" and 21 or 73)    -- accordion or flute
+s:program(LEAD, LEAD_CH, 0, ({ merengue = 21, waltz = 48 })[style_name] or 73)  -- accordion, strings or flute
 
 -- Triads (root, third, fifth) of a I - vi - IV - V cycle in each key.
 local ROOTS = { G = 55, A = 57, C = 48 }
@@ -96,9 +100,18 @@ function PLAY.merengue(tick, c, intro)
   end
 end
 
+function PLAY.waltz(tick, c, intro)
+  for beat = 0, 2 do drum(tick + beat * PPQ, 70, beat == 0 and 96 or 72, E // 2) end     -- maracas
+  s:note(BASS, BASS_CH, tick, PPQ, c[1] - 24, 106)
+  for beat = 1, 2 do
+    for _, k in ipairs(c) do s:note(CHORDS, CHORDS_CH, tick + beat * PPQ, PPQ - 60, k + 12, 76) end
+  end
+  if not intro then s:note(LEAD, LEAD_CH, tick, 3 * PPQ - 40, c[3] + 12, 70) end
+end
+
 local play = PLAY[style_name:gsub("%-", "_")]
 local names = { "Intro", "Beginning", "Middle", "Ending" }
-s:meter(0, 4, 4)
+s:meter(0, METER, 4)
 s:tempo(0, style.tempo)
 local bar = 0
 for si, name in ipairs(names) do
@@ -108,13 +121,14 @@ for si, name in ipairs(names) do
   for b = 0, style.bars[si] - 1 do
     local tick = bar * BAR
     play(tick, chord(style.key, b % 4 + 1), name == "Intro")
-    if b == 0 and name ~= "Intro" then drum(tick, 49, 108, 4 * PPQ) end  -- a crash at each section
+    if b == 0 and name ~= "Intro" then drum(tick, 49, 108, BAR) end  -- a crash at each section
     bar = bar + 1
   end
 end
 -- The last two bars slow by 6 bpm, then one chord on the downbeat after them.
 local last = (bar - 2) * BAR
-for i = 0, 7 do s:tempo(last + i * PPQ, style.tempo - i * 6 / 7) end
+local slow = 2 * METER - 1
+for i = 0, slow do s:tempo(last + i * PPQ, style.tempo - i * 6 / slow) end
 local final = bar * BAR
 for _, k in ipairs(chord(style.key, 1)) do s:note(CHORDS, CHORDS_CH, final, 2 * PPQ, k + 12, 108) end
 s:note(BASS, BASS_CH, final, 2 * PPQ, chord(style.key, 1)[1] - 24, 110)

@@ -33,19 +33,20 @@ refused "too short for the dance's first move" scripts/salsa.lua --song "$tmp/sh
 refused "too short for the dance's first move March" scripts/dance.lua --dance merengue --song "$tmp/short.wav"
 refused "no such dance (did you mean 'bachata'" scripts/dance.lua --dance bachatta
 refused "4 beats a bar, but the dance is in 3/4 (Meter on line 7 of its rules); --strict refuses it" \
-  scripts/dance.lua --dance waltz --strict
+  scripts/dance.lua --dance waltz --song media/songs/salsa.mid --strict
 refused "runs backwards" scripts/salsa.lua --min-bpm 200 --max-bpm 150
 
-for dance in salsa cha-cha bachata merengue; do
+for dance in salsa cha-cha bachata merengue waltz; do
   "$duet" scripts/dance.lua --dance "$dance" --out "$tmp/$dance" --no-video > "$tmp/$dance.log" 2>&1 ||
     { cat "$tmp/$dance.log"; fail "$dance: the job failed"; }
   grep -q "all goals met" "$tmp/$dance.log" || { cat "$tmp/$dance.log"; fail "$dance: goals missed"; }
-  grep -q "fit the dance's 4/4" "$tmp/$dance/report.md" || fail "$dance: the report says nothing of the meter"
+  grep -q "fit the dance's [34]/4" "$tmp/$dance/report.md" || fail "$dance: the report says nothing of the meter"
 done
 grep -q 'ParentMove="Basic" MoveBeat="3"' "$tmp/cha-cha/danceplan.xml" || fail "cha-cha: no Basic"
 grep -q '<AndStep ParentMove=' "$tmp/cha-cha/danceplan.xml" || fail "cha-cha: no half-beat steps in the plan"
 grep -q '>3&amp;<' "$tmp/cha-cha/danceplan.svg" || fail "cha-cha: the chart does not number the half-beat steps 3&"
 # The waltz on the salsa song: it runs, and says the meter does not fit.
-"$duet" scripts/dance.lua --dance waltz --out "$tmp/waltz" --no-video > /dev/null 2> "$tmp/waltz.err" || fail "waltz failed"
+"$duet" scripts/dance.lua --dance waltz --song media/songs/salsa.mid --out "$tmp/waltz-salsa" --no-video > /dev/null 2> "$tmp/waltz.err" ||
+  fail "waltz on the salsa song failed"
 grep -q "warning: .*4 beats a bar, but the dance is in 3/4" "$tmp/waltz.err" || fail "waltz: no meter warning: $(cat "$tmp/waltz.err")"
 echo "dances: ok"

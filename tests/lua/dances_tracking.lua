@@ -1,4 +1,5 @@
 -- dances_tracking.lua: each dance's own song (media/songs/make_latin.lua, make_salsa.lua),
+-- the waltz's in 3/4,
 -- rendered to audio with FluidSynth and tracked with the dance's music (duet.music, its rules'
 -- Tempo), against the MIDI's true beats: F >= 0.95 within +-70 ms after the first 5 s (the
 -- MIREX convention, as tests/unit/midi/audio/beat_score.h). The songs change tempo at their
@@ -40,7 +41,7 @@ os.remove(dir)
 assert(os.execute(("mkdir -p '%s'"):format(dir)))
 
 local failures = {}
-for _, dance in ipairs { "cha-cha", "bachata", "merengue", "salsa" } do
+for _, dance in ipairs { "cha-cha", "bachata", "merengue", "waltz", "salsa" } do
   local mid = dance == "salsa" and "media/songs/salsa.mid" or ("%s/%s.mid"):format(dir, dance)
   if dance ~= "salsa" then
     arg = { dance, mid }
@@ -52,8 +53,11 @@ for _, dance in ipairs { "cha-cha", "bachata", "merengue", "salsa" } do
   local truth = music.load_song(mid, rules:music())
   local tracked = music.load_song(wav, rules:music())
   local f = f_measure(times(truth), times(tracked), 0.070, 5)
-  print(("%-9s %3.0f bpm (true %3.0f): F = %.3f, %d beats tracked, %d true"):format(dance, music.mean_bpm(tracked),
-    music.mean_bpm(truth), f, #tracked:beats(), #truth:beats()))
+  print(("%-9s %3.0f bpm (true %3.0f): F = %.3f, %d beats tracked, %d true, %d a bar"):format(dance, music.mean_bpm(tracked),
+    music.mean_bpm(truth), f, #tracked:beats(), #truth:beats(), tracked:meters()[1].numerator))
+  if tracked:meters()[1].numerator ~= truth:meters()[1].numerator then
+    failures[#failures + 1] = ("%s: meter %d, expected %d"):format(dance, tracked:meters()[1].numerator, truth:meters()[1].numerator)
+  end
   if f < 0.95 then failures[#failures + 1] = ("%s: F %.3f < 0.95"):format(dance, f) end
   os.remove(wav)
 end

@@ -1,5 +1,5 @@
--- midi_dance_songs.lua: the cha-cha, bachata and merengue songs — media/songs/make_latin.lua
--- still writes exactly the committed files, and each is what its dance asks for: 4/4, a tempo
+-- midi_dance_songs.lua: the cha-cha, bachata, merengue and waltz songs — make_latin.lua still
+-- writes exactly the committed files, and each is what its dance asks for: its meter, a tempo
 -- inside the dance's Tempo, a step up at the Middle, the markers the dance's categories name.
 local midi = require "midi"
 local danceplan = require "danceplan"
@@ -9,7 +9,7 @@ local function read(path) return assert(io.open(path, "rb")):read("a") end
 local dir = os.tmpname()
 os.remove(dir)
 assert(os.execute(("mkdir -p '%s'"):format(dir)))
-local expected = { ["cha-cha"] = { 120, 124 }, bachata = { 128, 132 }, merengue = { 130, 134 } }
+local expected = { ["cha-cha"] = { 120, 124 }, bachata = { 128, 132 }, merengue = { 130, 134 }, waltz = { 156, 162 } }
 for dance, tempo in pairs(expected) do
   local fresh = ("%s/%s.mid"):format(dir, dance)
   arg = { dance, fresh }
@@ -30,7 +30,9 @@ for dance, tempo in pairs(expected) do
   local names = {}
   for _, s in ipairs(song:sections()) do names[#names + 1] = s.name end
   assert(table.concat(names, ",") == "Intro,Beginning,Middle,Ending", dance .. ": markers " .. table.concat(names, ","))
-  for _, m in ipairs(song:meters()) do assert(m.numerator == 4 and m.denominator == 4, dance .. ": meter") end
+  for _, m in ipairs(song:meters()) do
+    assert(m.numerator == music.numerator and m.denominator == music.denominator, dance .. ": meter")
+  end
 end
 os.execute(("rm -rf '%s'"):format(dir))
 print("ok")
