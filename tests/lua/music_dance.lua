@@ -48,6 +48,11 @@ assert(contains(notes.warnings, "media/songs/salsa.mid: 4 beats a bar, but the d
 local ok, err = pcall(music.load_song, salsa_song, waltz, { strict = true })
 assert(not ok and err:find("%-%-strict refuses it"), err)
 
+-- A dance counted in eighths (Count="eighth") hears twice the beats, within its Tempo as it is.
+song, notes = music.load_song(salsa_song, { count = "eighth", min_bpm = 300, max_bpm = 400, numerator = 8, denominator = 8 })
+assert(math.abs(music.mean_bpm(song) - 353.4) < 2 and #notes.warnings == 0, table.concat(notes.warnings, "\n"))
+assert(not contains(notes.lines, "double time"))
+
 -- Which bars fit which meters.
 assert(music.meter_fits(4, 4) and music.meter_fits(4, 2) and music.meter_fits(2, 4) and music.meter_fits(8, 4))
 assert(not music.meter_fits(4, 3) and not music.meter_fits(3, 4) and not music.meter_fits(6, 3))
