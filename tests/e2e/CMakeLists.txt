@@ -39,3 +39,8 @@ add_test(NAME e2e.readme_examples
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e.readme_examples PROPERTIES ENVIRONMENT "${DUET_TEST_ENV}" LABELS no-sanitizer
   SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The dance job for every dance in media/ (no video), and its refusals of bad music.
+add_test(NAME e2e.dances
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dances.sh $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e.dances PROPERTIES LABELS no-sanitizer TIMEOUT 900)
