@@ -19,8 +19,13 @@ constexpr const char* kHeader =
     "beat,move,foot,start,lift_off,touch_down,end,f0_x,f0_z,f0_yaw,f1_x,f1_z,f1_yaw,sup_x,sup_z,sup_yaw";
 constexpr int kColumns = 16;
 
+// Times, distances and angles beyond this are no footplan's (a CSV that says 1e57 cm is refused
+// when read), and every number within it fits the writer's buffer in fixed notation.
+constexpr double kLargest = 1e9;
+
 void number(std::string& out, double v) {
     if (v == 0) v = 0;  // no "-0.000000"
+    if (!(std::abs(v) <= kLargest)) throw Error("footplan: " + std::to_string(v) + " cannot be written (expected a number within +-1e9)");
     char buf[64];
     auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 6);
     std::string_view s(buf, size_t(r.ptr - buf));
@@ -71,6 +76,8 @@ double parse_number(std::string_view s, const std::string& name, long line, cons
     auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     if (s.empty() || ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v))
         throw Error(at_line(name, line, "'" + std::string(s) + "' (expected a number: " + what + ")"));
+    if (std::abs(v) > kLargest)
+        throw Error(at_line(name, line, "'" + std::string(s) + "' is out of range (expected " + what + ", within +-1e9)"));
     return v;
 }
 

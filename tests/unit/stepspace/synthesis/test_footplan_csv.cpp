@@ -91,4 +91,13 @@ TEST_CASE("bad footplan files: the message names the file, the line and what was
     CHECK_THROWS_WITH_AS(parse_footplan_csv(good.substr(0, good.find("\nbeat,") + 1), "g.csv"),
                          doctest::Contains("expected the column header"), Error);
     CHECK_THROWS_WITH_AS(read_footplan_csv("/nonexistent/dir/x.csv"), doctest::Contains("/nonexistent/dir/x.csv"), Error);
+    // A number no footplan holds (found by fuzz_footplan: 2.2e57 cm was read, then written as garbage).
+    CHECK_THROWS_WITH_AS(parse_footplan_csv(replace_line(good, 13, row.substr(0, row.rfind(',') + 1) + "2e57"), "h.csv"),
+                         doctest::Contains("h.csv:13: '2e57' is out of range (expected field 16, sup_yaw in degrees, within +-1e9)"), Error);
+}
+
+TEST_CASE("a footplan whose numbers cannot be written is refused, never written as garbage") {
+    DancerFootplan plan = sample_plan();
+    plan.steps[0].f1.x = 3e40;
+    CHECK_THROWS_WITH_AS(format_footplan_csv(plan), doctest::Contains("cannot be written (expected a number within +-1e9)"), Error);
 }
