@@ -127,6 +127,26 @@ void title(Drawing& d, const DancePlan& plan, const Footprints& prints, const st
     d.text({lx + 96, 20}, "partner", kInk);
 }
 
+// The nearest spot to `c` (the spot itself, then rings of eight around it) where a box of half
+// size (hw, hh) overlaps none of `placed`; the chosen box is added to `placed`.
+glm::vec2 free_spot(std::vector<glm::vec4>& placed, glm::vec2 c, float hw, float hh) {
+    auto free = [&](glm::vec2 q) {
+        for (const glm::vec4& b : placed)
+            if (std::abs(q.x - b.x) < hw + b.z && std::abs(q.y - b.y) < hh + b.w) return false;
+        return true;
+    };
+    glm::vec2 best = c;
+    bool found = free(c);
+    for (int ring = 1; ring <= 4 && !found; ++ring)
+        for (int k = 0; k < 8 && !found; ++k) {
+            const float a = float(k) * float(M_PI) / 4 - float(M_PI) / 2;
+            const glm::vec2 q = c + glm::vec2(std::cos(a) * (2 * hw + 2), std::sin(a) * (2 * hh + 2)) * float(ring);
+            if (free(q)) best = q, found = true;
+        }
+    placed.push_back({best.x, best.y, hw, hh});
+    return best;
+}
+
 void panel(Drawing& d, const Group& g, float px, float py, const Layout& l, const ChartOptions& o) {
     const double extent = l.extent, scale = l.scale;
     // Centre on what the panel shows.
@@ -168,10 +188,16 @@ void panel(Drawing& d, const Group& g, float px, float py, const Layout& l, cons
                       foot_name(p->foot));
         d.polygon(pts, of(p->dancer, 150), of(p->dancer), 1, "step", attr);
     }
-    // Numbers after all prints, so none is hidden under a later footprint.
+    // Numbers after all prints, so none is hidden under a later footprint; each where no earlier
+    // number is (steps in place, a turn on the spot and both partners' replace steps land on the
+    // same spot), with a thin line back to its footprint when it had to move.
+    std::vector<glm::vec4> placed;  // x, y (centre), half width, half height of each number
     for (const Footprint* p : g.steps) {
-        glm::vec2 c = map({float(p->x), float(p->z)});
-        d.text({c.x, c.y + 4}, std::to_string(p->beat), kInk, 13, true, "beat");
+        const glm::vec2 c = map({float(p->x), float(p->z)});
+        const std::string label = std::to_string(p->beat);
+        const glm::vec2 at = free_spot(placed, c, 4.0f * float(label.size()) + 1, 7);
+        if (glm::length(at - c) > 0.5f) d.line(c, at, kFaint);
+        d.text({at.x, at.y + 4}, label, kInk, 13, true, "beat");
     }
     if (g.steps.empty()) d.text({px + o.panel * 0.5f, py + kHeader + o.panel * 0.5f}, "no steps", kFaint, 13, true);
 }
