@@ -71,12 +71,14 @@ std::vector<Placed> place_steps(const std::string& dancer, const std::vector<Dan
             dist = std::max(dist, std::hypot(cur[f].x - start[f].x, cur[f].z - start[f].z));
             deg = std::max(deg, std::abs(turn[f]) / kDeg);
         }
-        if (dist > o.drift_cm || deg > o.drift_degrees)
+        const bool travels = deg >= 180 - o.travel_degrees;  // a place change on purpose: kept as written
+        const bool drifts_off = !travels && (dist > o.drift_cm || deg > o.drift_degrees);
+        if (drifts_off)
             drifts.push_back({dancer, move.front().step->move, move.front().beat, move.back().beat, dist, deg, o.correct_drift});
         // The correction of the k-th of n placements of a foot: k/n of the rigid motion that
         // takes the foot's end placement back onto its start.
         auto corrected = [&](int f, FootPlacement p, int k) {
-            if (!o.correct_drift || count[f] == 0) return p;
+            if (!o.correct_drift || travels || count[f] == 0) return p;
             const double a = double(k) / count[f];
             double x = p.x - cur[f].x, z = p.z - cur[f].z;
             rotate_xz(x, z, -a * turn[f]);

@@ -1,20 +1,29 @@
 <?xml version="1.0" ?>
 <!--
-  duet's salsa moves: the thesis' appendix 9 moves file (../shared/fixtures/seed/moves.xml),
-  unchanged. Checked and kept as printed: every move has Beats="8" and a step on each beat;
-  all Dir values are -1, 0 or 1, Foot 0, 1 or 2, Rot in (-180, 180]; the Total counts agree.
-  TurnRight's two Rot="-179" steps (beats 2-3; TurnRight_P beats 6-7) add up to one full
-  spin, the sign choosing the clockwise direction: intended, not a slip. Pasito_P's beat 3
-  <Override X="20" Z="10" /> repeats the default size: redundant, harmless, kept.
-  Fixed: Cumbia beats 2 and 6 and Cumbia_P beats 2 and 6. As printed, their Dir signs
-  (Cumbia: (1,-1) and (1,1)) put the weight-change step on the wrong side of the foot that
-  just turned 90 degrees, so each Cumbia travelled 140 cm backwards and the partners, who
-  mirror each other, ended 280 cm further apart. With the signs flipped ((-1,1) and (-1,-1);
-  Cumbia_P mirrored) the replace step lands exactly where that foot stood, as a cumbia's
-  does, and the move returns to neutral like Mambo and Rumba.
+  duet's salsa moves: LA style "on1" (in a slot: the leader breaks forward on 1, the partner back;
+  5-6-7 mirror 1-2-3, 4 and 8 are the pauses), with two figures of the Cuban (casino) set,
+  enchufla and dile que no. The README's "The salsa moves" table says who does what and which
+  hands are held where.
+
+  The first six leader moves and their partner moves are the thesis' appendix 9 moves file
+  (../shared/fixtures/seed/moves.xml) as printed, with two fixes:
+  - Cumbia beats 2 and 6 and Cumbia_P beats 2 and 6: as printed, their Dir signs (Cumbia: (1,-1)
+    and (1,1)) put the weight-change step on the wrong side of the foot that just turned 90
+    degrees, so each Cumbia travelled 140 cm backwards. With the signs flipped ((-1,1) and
+    (-1,-1); Cumbia_P mirrored) the replace step lands where that foot stood.
+  - TurnRight beat 5: Rot="0" -> "-2". Its two Rot="-179" steps (beats 2-3) turn 358 degrees; the
+    -2 on the next step makes it the full turn it names (lint: "ends at -358, not -360 degrees").
+  TurnRight_P is kept as printed but no rule matches it: its -179, -179 on 6-7 leave her right
+  foot turned 179 degrees from her left at the end of the move, and no step is left to close it.
+
+  The other moves: each step's X, Z, Rot are where the foot lands relative to the support foot
+  (docs/formats.md); a turn's steps add up to whole turns (360 for a spin, 180 for a place
+  change: the cross-body lead, enchufla and dile que no end with the partners in each other's
+  place, the next one brings them back). Hands: <IK> on the partner's steps (her hand joins his
+  facing one): Grip="cup" for a turn led by his left hand, "closed" for the closed hold.
 -->
 <MoveDetails>
-<Leader Total="6">
+<Leader Total="19">
 <Move Type="Mambo" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="1">
 </Step>
@@ -124,7 +133,7 @@
 </Step>
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="4">
 </Step>
-<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="5">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-2" Beat="5">
 </Step>
 <Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="6">
 </Step>
@@ -133,8 +142,291 @@
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
 </Step>
 </Move>
+<!-- closed-position basic: 1 L forward, 2 R replace, 3 L close; 5 R back, 6 L replace, 7 R close -->
+<Move Type="ClosedBasic" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="1">
+<Override X="15" Z="20" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="2">
+<Override X="15" Z="20" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="3">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="5">
+<Override X="15" Z="20" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="6">
+<Override X="15" Z="20" />
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- open break: 1 L back (away from her), 2 R replace, 3 L close; 5 R back, 6 L replace, 7 R close -->
+<Move Type="OpenBreak" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="0" Beat="1">
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="0" Beat="2">
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="3">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="5">
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="6">
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- cross-body lead: 1 L forward, 2 R replace, 3 L steps out of the slot turning 90 left; 5 R, 6 L turn another 90 back into the slot, 7 R close: he faces the other way -->
+<Move Type="CrossBodyLead" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="1">
+<Override X="15" Z="20" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="2">
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="90" Beat="3">
+<Override X="5" Z="50" />
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="5">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="1" Rot="90" Beat="6">
+<Override X="10" Z="10" />
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- partner right turn: his basic (1 L forward, 5 R back a little); his left hand turns her clockwise over her head on 5-6-7 -->
+<Move Type="PartnerRightTurn" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="1">
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="2">
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="3">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="5">
+<Override X="10" Z="20" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="6">
+<Override X="10" Z="20" />
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- partner left turn: his basic; his left hand turns her counter-clockwise on 5-6-7 -->
+<Move Type="PartnerLeftTurn" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="1">
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="2">
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="3">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="5">
+<Override X="10" Z="20" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="6">
+<Override X="10" Z="20" />
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- inside turn: he leads with his left hand on 1-2-3, a small basic; she turns toward him (counter-clockwise) -->
+<Move Type="InsideTurn" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="1">
+<Override X="10" Z="20" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="2">
+<Override X="10" Z="20" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="3">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="5">
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="6">
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- outside turn: as the inside turn, the turn clockwise (away from him) -->
+<Move Type="OutsideTurn" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="1">
+<Override X="10" Z="20" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="2">
+<Override X="10" Z="20" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="3">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="5">
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="6">
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- copa: 1 L forward, 2 R replace, 3 L close drawing her in with his left hand; 5-6-7 back basic as she turns back -->
+<Move Type="Copa" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="1">
+<Override X="10" Z="20" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="2">
+<Override X="10" Z="20" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="3">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="5">
+<Override X="15" Z="20" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="6">
+<Override X="15" Z="20" />
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- leader's hook turn: 1 L forward, 2 R replace, 3 L turning a quarter right; 5 R, 6 L hooks behind, spinning a full turn clockwise, 7 R close; hands free -->
+<Move Type="HookTurn" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="1">
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="2">
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-90" Beat="3">
+<Override X="18" Z="18" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-135" Beat="5">
+<Override X="7.1" Z="2.9" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-135" Beat="6">
+<Override X="7.1" Z="14.3" />
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- enchufla: 1 L forward, 2 R replace, 3 L forward across to his right, turning right; 5 R past her left shoulder, 6 L a half turn right, 7 R close: they change places -->
+<Move Type="Enchufla" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="1">
+<Override X="15" Z="20" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="2">
+<Override X="15" Z="20" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="1" Rot="-45" Beat="3">
+<Override X="25" Z="10" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="-1" Rot="-45" Beat="5">
+<Override X="24.7" Z="10.6" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="-90" Beat="6">
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- dile que no: 1 L back, 2 R replace (closed hold), 3 L a quarter turn left out of her way; 5 R, 6 L another quarter turn, 7 R close -->
+<Move Type="DileQueNo" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="0" Beat="1">
+<Override X="15" Z="20" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="0" Beat="2">
+<Override X="10" Z="20" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="90" Beat="3">
+<Override X="5" Z="50" />
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="5">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="1" Rot="90" Beat="6">
+<Override X="10" Z="10" />
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- suzie q (shine): 1 L crosses in front of R, 2 R side right, 3 L close; 5 R crosses in front of L, 6 L side left, 7 R close -->
+<Move Type="SuzieQ" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-25" Beat="1">
+<Override X="8" Z="4" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="25" Beat="2">
+<Override X="2.9" Z="25.1" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="3">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="-1" Rot="25" Beat="5">
+<Override X="8" Z="16" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="-25" Beat="6">
+<Override X="5.6" Z="7" />
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- cross-over (shine): 1 L crosses over in front of R, 2 R replace, 3 L back to place; 5 R crosses over L, 6 L replace, 7 R close -->
+<Move Type="CrossOver" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="0" DirX="1" DirZ="1" Rot="-30" Beat="1">
+<Override X="10" Z="2" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="30" Beat="2">
+<Override X="9.7" Z="3.3" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="3">
+<Override X="0.1" Z="20" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="-1" Rot="30" Beat="5">
+<Override X="10" Z="2" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="-30" Beat="6">
+<Override X="9.7" Z="3.3" />
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
 </Leader>
-<Partner Total="6">
+<Partner Total="22">
 <Move Type="Mambo_P" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
 <IK Hand="Both" Target="Opposite" />
@@ -277,7 +569,412 @@
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
 </Step>
 </Move>
+<!-- the side basic, hands free: the thesis' Rumba_P without its hold -->
+<Move Type="RumbaFree_P" SizeX="5" SizeZ="35" Beats="8">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="2">
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="3">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="4">
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="0" Beat="5">
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="0" Beat="6">
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- the back basic, hands free: the thesis' Cumbia_P without its hold -->
+<Move Type="CumbiaFree_P" SizeX="0" SizeZ="20" Beats="8">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-90" Beat="1">
+<Override X="35" Z="15" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="90" Beat="2">
+<Override X="15" Z="35" />
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="3">
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="4">
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="90" Beat="5">
+<Override X="35" Z="20" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-90" Beat="6">
+<Override X="20" Z="35" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- closed hold (his left and her right joined, his right on her back, her left on his shoulder) -->
+<Move Type="ClosedBasic_P" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
+<Override X="15" Z="20" />
+<IK Hand="Both" Target="Opposite" Grip="closed" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="2">
+<Override X="15" Z="20" />
+<IK Hand="Both" Target="Opposite" Grip="closed" />
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="3">
+<Override X="0" Z="20" />
+<IK Hand="Both" Target="Opposite" Grip="closed" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="5">
+<Override X="15" Z="20" />
+<IK Hand="Both" Target="Opposite" Grip="closed" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="6">
+<Override X="15" Z="20" />
+<IK Hand="Both" Target="Opposite" Grip="closed" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+<IK Hand="Both" Target="Opposite" Grip="closed" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+<IK Hand="Both" Target="Opposite" Grip="closed" />
+</Step>
+</Move>
+<!-- the basic, hands free: 1 R back, 2 L replace, 3 R close; 5 L forward, 6 R replace, 7 L close -->
+<Move Type="FreeBasic_P" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="2">
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="3">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="5">
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="6">
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- open break: 1 R back, 2 L replace, 3 R close; 5 L forward, 6 R replace, 7 L close; her right in his left -->
+<Move Type="OpenBreak_P" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
+<IK Hand="Right" Target="Opposite" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="2">
+<IK Hand="Right" Target="Opposite" />
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="3">
+<Override X="0" Z="20" />
+<IK Hand="Right" Target="Opposite" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="5">
+<IK Hand="Right" Target="Opposite" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="6">
+<IK Hand="Right" Target="Opposite" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+<IK Hand="Right" Target="Opposite" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+<IK Hand="Right" Target="Opposite" />
+</Step>
+</Move>
+<!-- cross-body lead: 1 R back, 2 L replace, 3 R forward; 5 L forward past him, 6 R turns a half turn left, 7 L close: she ends where he stood -->
+<Move Type="CrossBodyLead_P" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="2">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="30" Beat="3">
+<Override X="30" Z="20" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="60" Beat="5">
+<Override X="38.5" Z="6.7" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="90" Beat="6">
+<Override X="45.1" Z="60" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+</Move>
+<!-- right turn: 1 R back, 2 L replace, 3 R forward turning a quarter right (prep); 5 L, 6 R spin on the spot a full turn clockwise, 7 L close -->
+<Move Type="PartnerRightTurn_P" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="2">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-90" Beat="3">
+<Override X="10" Z="10" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-135" Beat="5">
+<Override X="7.1" Z="2.9" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-135" Beat="6">
+<Override X="7.1" Z="3" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- hook turn: as the right turn, but on 6 the right foot hooks behind the left and she spins on both balls, 7 L close -->
+<Move Type="HookTurn_P" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="2">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-90" Beat="3">
+<Override X="2" Z="18" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-135" Beat="5">
+<Override X="7.1" Z="2.9" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="-135" Beat="6">
+<Override X="4.2" Z="3" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="0" Beat="7">
+<Override X="0.1" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- left turn: 1 R back, 2 L replace, 3 R forward turning a quarter left; 5 L, 6 R a full turn counter-clockwise, 7 L close -->
+<Move Type="PartnerLeftTurn_P" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="2">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="90" Beat="3">
+<Override X="10" Z="10" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="135" Beat="5">
+<Override X="7.1" Z="2.9" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="135" Beat="6">
+<Override X="7.1" Z="3" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- inside turn: 1 R, 2 L, 3 R spin a full turn counter-clockwise on the spot; 5 L forward, 6 R replace, 7 L close, hands free after the turn -->
+<Move Type="InsideTurn_P" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="1" DirX="1" DirZ="1" Rot="90" Beat="1">
+<Override X="10" Z="10" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="135" Beat="2">
+<Override X="7.1" Z="2.9" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="135" Beat="3">
+<Override X="7.1" Z="3" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="5">
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="6">
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- outside turn: 1 R, 2 L, 3 R spin a full turn clockwise on the spot; 5 L forward, 6 R replace, 7 L close, hands free after the turn -->
+<Move Type="OutsideTurn_P" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-90" Beat="1">
+<Override X="10" Z="10" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-135" Beat="2">
+<Override X="7.1" Z="2.9" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-135" Beat="3">
+<Override X="7.1" Z="3" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="5">
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="6">
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- copa: 1 R back, 2 L forward turning right, 3 R a half turn right (her back to him); 5 L turning back, 6 R facing him, 7 L close -->
+<Move Type="Copa_P" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
+<Override X="10" Z="20" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-80" Beat="2">
+<Override X="29.8" Z="11.7" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-90" Beat="3">
+<Override X="8.3" Z="0.1" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="80" Beat="5">
+<Override X="9.8" Z="11.7" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="90" Beat="6">
+<Override X="10" Z="29.9" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+</Move>
+<!-- enchufla: 1 R back, 2 L replace, 3 R forward to her right, turning right; 5 L past him, his left hand over her head, 6 R a half turn right, 7 L close -->
+<Move Type="Enchufla_P" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="2">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="-45" Beat="3">
+<Override X="25" Z="30" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-45" Beat="5">
+<Override X="24.7" Z="10.6" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="-1" Rot="-90" Beat="6">
+<Override X="40" Z="20" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+</Move>
+<!-- dile que no: 1 R forward, 2 L replace (closed hold), 3 R forward; 5 L across in front of him, 6 R a half turn left, 7 L close -->
+<Move Type="DileQueNo_P" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="1" DirX="1" DirZ="1" Rot="0" Beat="1">
+<Override X="15" Z="20" />
+<IK Hand="Both" Target="Opposite" Grip="closed" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="0" Beat="2">
+<Override X="15" Z="20" />
+<IK Hand="Both" Target="Opposite" Grip="closed" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="30" Beat="3">
+<Override X="30" Z="20" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="60" Beat="5">
+<Override X="38.5" Z="6.7" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="90" Beat="6">
+<Override X="45.1" Z="60" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+</Move>
+<!-- suzie q (shine), mirrored: she travels to her left as he travels to his right -->
+<Move Type="SuzieQ_P" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="1" DirX="1" DirZ="1" Rot="25" Beat="1">
+<Override X="8" Z="4" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-25" Beat="2">
+<Override X="2.9" Z="25.1" />
+</Step>
+<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="3">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="1" Rot="-25" Beat="5">
+<Override X="8" Z="16" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="25" Beat="6">
+<Override X="5.6" Z="7" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
+<!-- cross-over (shine), mirrored -->
+<Move Type="CrossOver_P" SizeX="20" SizeZ="20" Beats="8">
+<Step Foot="1" DirX="1" DirZ="-1" Rot="30" Beat="1">
+<Override X="10" Z="2" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="-30" Beat="2">
+<Override X="9.7" Z="3.3" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="0" Beat="3">
+<Override X="0.1" Z="20" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="1" Rot="-30" Beat="5">
+<Override X="10" Z="2" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="30" Beat="6">
+<Override X="9.7" Z="3.3" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+</Step>
+<Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+</Step>
+</Move>
 </Partner>
-<Both Total="0">
-</Both>
 </MoveDetails>

@@ -1,6 +1,6 @@
 # danceplan: rules, moves, automatic generation and the danceplan file (thesis 3, 4.1, 9).
 add_library(duet_danceplan_core STATIC
-  xml_util.cpp moves.cpp rules.cpp model.cpp parts.cpp generate.cpp plan_xml.cpp plan_scan.cpp check.cpp summary.cpp
+  xml_util.cpp moves.cpp move_end.cpp rules.cpp model.cpp parts.cpp generate.cpp plan_xml.cpp plan_scan.cpp check.cpp summary.cpp
   steady_song.cpp)
 target_link_libraries(duet_danceplan_core PUBLIC libduet PkgConfig::TINYXML2)
 target_include_directories(duet_danceplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

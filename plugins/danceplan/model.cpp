@@ -2,8 +2,11 @@
 #include "model.h"
 
 #include <algorithm>
+#include <set>
 
 #include "duet/error.h"
+#include "duet/footplan_convert.h"
+#include "move_end.h"
 #include "xml_util.h"
 
 namespace duet::danceplan {
@@ -48,12 +51,19 @@ Model build_model(const Rules& rules, const MoveSet& moves, const std::string& f
     const std::string& rp = rules.path;
     const std::vector<std::string> graph_names = rules.names();
 
+    // Each move the rules use, checked once: does it end ready for the next one?
+    std::set<const Move*> turn_checked;
+    auto check_turn = [&](const Move* mv) {
+        if (mv && turn_checked.insert(mv).second)
+            if (auto p = turn_problem(*mv, moves.path)) warnings.push_back(*p);
+    };
     m.graph.resize(rules.graph.size());
     for (size_t i = 0; i < rules.graph.size(); ++i) {
         const GraphMove& g = rules.graph[i];
         ModelMove& mm = m.graph[i];
         mm.rule = &g;
         mm.leader = moves.leader(g.type);
+        check_turn(mm.leader);
         if (!mm.leader)
             m.problems.push_back(error_problem(at(rp, g.line, tag("Move", g.type),
                                                   g.type + ": no such leader move in " + moves.path +
@@ -75,6 +85,10 @@ Model build_model(const Rules& rules, const MoveSet& moves, const std::string& f
                 continue;
             }
             mm.matches.push_back(pm);
+            check_turn(pm);
+            if (mm.leader && pm->beats == mm.leader->beats)
+                if (auto pp = pair_problem(*mm.leader, *pm, kPartnerDistance, at_line(rp, p.line, tag("Match", p.name) + " of " + g.type)))
+                    warnings.push_back(*pp);
             if (mm.leader && pm->beats != mm.leader->beats)
                 warnings.push_back(warning_problem(at(rp, p.line, tag("Match", p.name) + " of " + g.type,
                                                       p.name + " has " + std::to_string(pm->beats) + " beats but " + g.type +

@@ -7,7 +7,9 @@
 //   warnings (reported; generation goes on): count attributes that disagree; a combination
 //            naming an unknown or inactive move (the combination is skipped); consecutive moves
 //            of a combination that no <Edge> joins; moves unreachable from the first move;
-//            moves with no way on; a matched partner move whose Beats differ from the leader's.
+//            moves with no way on; a matched partner move whose Beats differ from the leader's;
+//            a move that does not end in a stance turned by whole half turns, and a leader and
+//            partner move that do not end face to face (move_end.h).
 #pragma once
 
 #include <string>

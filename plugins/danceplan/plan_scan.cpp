@@ -19,15 +19,16 @@ namespace {
 constexpr long long kMaxBeat = std::numeric_limits<int>::max();
 
 // Every attribute name the plan format has; an element's allowed ones are a mask of these.
-enum Attr : int { DanceBeat, ParentMove, MoveBeat, Foot, X, Z, Rot, IK, IKTarget, Time, Moves, BeatsPerSecond, Seed, Song, StillBeats, kAttrs };
+enum Attr : int { DanceBeat, ParentMove, MoveBeat, Foot, X, Z, Rot, IK, IKTarget, IKGrip, Time, Moves, BeatsPerSecond, Seed, Song, StillBeats, kAttrs };
 constexpr const char* kAttrNames[kAttrs] = {"DanceBeat", "ParentMove", "MoveBeat", "Foot", "X", "Z", "Rot", "IK",
-                                            "IKTarget", "Time", "Moves", "BeatsPerSecond", "Seed", "Song", "StillBeats"};
+                                            "IKTarget", "IKGrip", "Time", "Moves", "BeatsPerSecond", "Seed", "Song", "StillBeats"};
 
 constexpr unsigned bit(Attr a) { return 1u << a; }
 constexpr unsigned kRootAttrs = bit(Moves) | bit(BeatsPerSecond) | bit(Seed) | bit(Song) | bit(StillBeats);
 constexpr unsigned kStepAttrs = bit(DanceBeat) | bit(ParentMove) | bit(MoveBeat) | bit(Foot) | bit(X) | bit(Z) | bit(Rot) |
-                                bit(IK) | bit(IKTarget) | bit(Time);
-constexpr unsigned kInnerPartnerAttrs = bit(ParentMove) | bit(Foot) | bit(X) | bit(Z) | bit(Rot) | bit(IK) | bit(IKTarget) | bit(MoveBeat);
+                                bit(IK) | bit(IKTarget) | bit(IKGrip) | bit(Time);
+constexpr unsigned kInnerPartnerAttrs = bit(ParentMove) | bit(Foot) | bit(X) | bit(Z) | bit(Rot) | bit(IK) | bit(IKTarget) | bit(IKGrip) |
+                                        bit(MoveBeat);
 constexpr unsigned kEmptyAttrs = bit(DanceBeat) | bit(Time);
 
 // One element's start tag: its name, attribute values by Attr, and how it ended.
@@ -128,6 +129,11 @@ bool step_body(const Tag& t, PlanStep& s) {
         s.ik.hand = IKHand(hand);
     }
     if (t.has(IKTarget) && !name(t.value[IKTarget], s.ik.target)) return false;
+    if (t.has(IKGrip)) {  // only the names as save_plan writes them; anything else: the full reader
+        if (t.value[IKGrip] == grip_name(Grip::Cup)) s.ik.grip = Grip::Cup;
+        else if (t.value[IKGrip] == grip_name(Grip::Closed)) s.ik.grip = Grip::Closed;
+        else return false;
+    }
     return true;
 }
 

@@ -1,17 +1,22 @@
 -- The danceplan module from Lua: loading, linting, generating, iterating, saving, checking,
 -- regenerating; errors that name the argument and list valid values.
 local danceplan = require "danceplan"
+-- The thesis' six-move salsa set, frozen (tests/fixtures/salsa_thesis/README.md): the counts below are its own.
 
-local rules = danceplan.load_rules "media/salsa/rules.xml"
-local moves = danceplan.load_moves "media/salsa/moves.xml"
-assert(tostring(rules):match("^duet.Rules: media/salsa/rules.xml %(6 moves, 4 categories%)"))
+local rules = danceplan.load_rules "tests/fixtures/salsa_thesis/rules.xml"
+local moves = danceplan.load_moves "tests/fixtures/salsa_thesis/moves.xml"
+assert(tostring(rules):match("^duet.Rules: tests/fixtures/salsa_thesis/rules.xml %(6 moves, 4 categories%)"))
 assert(#rules:moves() == 6 and rules:moves()[1] == "Mambo")
 assert(rules:categories()[4] == "Ending")
 assert(rules:edges("TurnRight")[2] == "Cumbia")
 assert(#moves:leader() == 6 and #moves:partner() == 6)
 local mambo = moves:move("Mambo")
 assert(mambo.beats == 8 and mambo.steps[1].x == 20 and mambo.steps[1].z == -20)
-assert(#danceplan.lint(rules, moves) == 0, "the project's salsa files lint clean")
+-- The thesis' TurnRight turns 358 degrees and TurnRight_P leaves her feet 179 degrees apart: lint
+-- warns of them (media/salsa has both fixed), and of nothing else.
+for _, p in ipairs(danceplan.lint(rules, moves)) do
+  assert(p.severity == "warning" and p.message:find("TurnRight", 1, true), p.message)
+end
 
 -- A song: a duet.Song from the midi plug-in when it can read one, else a steady table song.
 local song = {bpm = 180, beats = 400}
@@ -101,7 +106,7 @@ assert(err(danceplan.generate, {song = song, rules = rules, moves = moves, sead 
 assert(err(danceplan.generate, {song = 5, rules = rules, moves = moves}):find("option 'song': duet.Song or table", 1, true))
 assert(err(danceplan.generate, {song = song, rules = moves, moves = moves}):find("option 'rules': duet.Rules expected", 1, true))
 assert(err(danceplan.generate, {song = song, rules = rules, moves = moves, parts = {Midle = 0.5}})
-       :find("Midle: no such category in media/salsa/rules.xml; did you mean Middle? (expected one of: Intro, Beginning, Middle, Ending)", 1, true))
+       :find("Midle: no such category in tests/fixtures/salsa_thesis/rules.xml; did you mean Middle? (expected one of: Intro, Beginning, Middle, Ending)", 1, true))
 assert(err(danceplan.generate, {song = song, rules = rules, moves = moves, first = "Mamba"}):find("did you mean Mambo?", 1, true))
 assert(err(danceplan.load_rules, "no/such/file.xml"):find("no/such/file.xml", 1, true))
 assert(err(danceplan.parse_moves, "<MoveDetails><Leader><Move Type='A' SizeX='1' SizeZ='1' Beats='1'><Step Foot='0' DirX='3' DirZ='0' Rot='0' Beat='1'/></Move></Leader></MoveDetails>", "m.xml")

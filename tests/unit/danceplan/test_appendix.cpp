@@ -52,7 +52,7 @@ TEST_CASE("the appendix moves resolve to the coordinates docs/formats.md works o
     CHECK(m.leader("Mambo_P") == nullptr);
 }
 
-TEST_CASE("lint on the appendix files: the RightTurn slip, the counts, the missing edge" * doctest::test_suite("needs_appendix")) {
+TEST_CASE("lint on the appendix files: the RightTurn slip, the counts, the missing edge, the turns" * doctest::test_suite("needs_appendix")) {
     REQUIRE_SHARED();
     Rules r = rules_file(appendix("rules.xml"));
     MoveSet m = moves_file(appendix("moves.xml"));
@@ -66,7 +66,16 @@ TEST_CASE("lint on the appendix files: the RightTurn slip, the counts, the missi
                             "did you mean TurnRight? (the combination is skipped)") == 1);
     CHECK(std::count(messages.begin(), messages.end(),
                      path + ":81: <Combo Name=\"Standard\"> of category Middle: no <Edge> joins TurnRight to Cumbia") == 1);
-    CHECK(problems.size() == 4);
+    // The two turns: TurnRight's -179, -179 make 358 degrees; TurnRight_P ends on those two steps,
+    // her right foot still turned 179 degrees from her left (issue 17's turn check).
+    const std::string moves_path = appendix("moves.xml");
+    CHECK(std::count(messages.begin(), messages.end(),
+                     moves_path + ":104: <Move Type=\"TurnRight\">: TurnRight ends at -358 degrees, not -360 (its steps' Rot "
+                                  "should add up to whole quarter turns: a box, a place change, a spin)") == 1);
+    CHECK(std::count(messages.begin(), messages.end(),
+                     moves_path + ":248: <Move Type=\"TurnRight_P\">: TurnRight_P: its feet end turned 179 degrees apart "
+                                  "(expected side by side, turned the same way, to start the next move)") == 1);
+    CHECK(problems.size() == 6);
     // The Intro combination is skipped, the others are usable.
     Model model = build_model(r, m);
     CHECK(model.categories[0].empty());

@@ -1,7 +1,7 @@
 // Every broken file in tests/fixtures/bad/xml gives exactly the message in its .expected file.
 //
 // The file's name says what it is: rules_*.xml is read as rules and linted against the
-// project's salsa moves, moves_*.xml as moves linted against the salsa rules, plan_*.xml as a
+// thesis' salsa moves, moves_*.xml as moves linted against its rules, plan_*.xml as a
 // plan checked against both. An .expected file holds one line, "error: <message>" (a refusal
 // when reading, or an error of lint/check) or "warning: <message>" (reported; then there must
 // be no error at all).
@@ -26,7 +26,8 @@ std::vector<std::string> findings(const std::string& rel) {
     std::vector<Problem> problems;
     try {
         std::string bytes = read_rel(rel);
-        const std::string rules_path = "media/salsa/rules.xml", moves_path = "media/salsa/moves.xml";
+        // The thesis' salsa set, frozen (tests/fixtures/salsa_thesis/README.md).
+        const std::string rules_path = "tests/fixtures/salsa_thesis/rules.xml", moves_path = "tests/fixtures/salsa_thesis/moves.xml";
         if (name.rfind("rules_", 0) == 0) {
             problems = lint(load_rules(bytes, rel), load_moves(read_rel(moves_path), moves_path));
         } else if (name.rfind("moves_", 0) == 0) {

@@ -13,8 +13,8 @@ using namespace dptest;
 
 namespace {
 
-Rules salsa_rules() { return rules_file(source_file("media/salsa/rules.xml")); }
-MoveSet salsa_moves() { return moves_file(source_file("media/salsa/moves.xml")); }
+Rules salsa_rules() { return rules_file(source_file("tests/fixtures/salsa_thesis/rules.xml")); }
+MoveSet salsa_moves() { return moves_file(source_file("tests/fixtures/salsa_thesis/moves.xml")); }
 
 std::string error_of(const std::function<void()>& f) {
     try {

@@ -93,7 +93,7 @@ TEST_CASE("partner-only and empty beats use the extension elements") {
 }
 
 TEST_CASE("the grip: <IK Grip> in the moves file, IKGrip in the plan only when not palm") {
-    std::string moves = read_file(dptest::source_file("media/salsa/moves.xml"));
+    std::string moves = read_file(dptest::source_file("tests/fixtures/salsa_thesis/moves.xml"));
     const std::string ik = "<IK Hand=\"Both\" Target=\"Opposite\" />";
     size_t at = moves.find(ik);
     REQUIRE(at != std::string::npos);

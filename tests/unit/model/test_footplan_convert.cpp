@@ -225,3 +225,32 @@ TEST_CASE("bad options and plans are refused with a message") {
     bad.beats[3].line = 12;
     CHECK_THROWS_WITH_AS(make_footplans(bad, steady(120, 8), {}), doctest::Contains("x.xml:12"), Error);
 }
+
+// media/salsa's CrossBodyLead and CrossBodyLead_P, resolved: he steps out of the slot and turns
+// 180 degrees; she walks past him and turns 180 degrees.
+TEST_CASE("a place change: a move ending in a half turn is kept as written, both in each other's place") {
+    const std::vector<test::S> lead = {{0, 15, -20}, {1, -20, 20}, {0, -5, -50, 90}, {2}, {1, 0, 20}, {0, -10, 10, 90}, {1, 0, 20}, {2}};
+    const std::vector<test::S> follow = {{1, -20, 20},         {0, 20, -20},    {1, 30, 20, 30}, {2},
+                                         {0, 38.5, -6.7, 60}, {1, -45.1, 60, 90}, {0, 0, -20},   {2}};
+    const DancePlan plan = make_plan({{"CrossBodyLead", lead, "CrossBodyLead_P", follow}});
+    const FootplanResult r = make_footplans(plan, steady(120, 8), {});
+    CHECK(r.drifts.empty());  // a half turn is no drift: nothing reported, nothing taken out
+    FootPlacement left, right;
+    final_feet(r.footplan.leader, left, right);
+    // He faces -X, 40 cm to his old left: the slot moved with him.
+    check_at(left, 20, -30, 180, 1e-9);
+    check_at(right, 20, -50, 180, 1e-9);
+    // She stands 70 cm in front of him, facing him (+X): where he was, in the moved slot.
+    final_feet(r.footplan.partner, left, right);
+    check_at(left, -50, -50, 0, 0.1);
+    check_at(right, -50, -30, 0, 0.1);
+    // Without the half turn, the same travel is a drift and goes back (the old behaviour).
+    std::vector<test::S> no_turn = lead;
+    no_turn[5].rot = 0;
+    const FootplanResult back = make_footplans(make_plan({{"NotAPlaceChange", no_turn, "Mambo_P", test::mambo_p()}}), steady(120, 8), {});
+    REQUIRE(back.drifts.size() == 1);
+    CHECK(back.drifts[0].corrected);
+    final_feet(back.footplan.leader, left, right);
+    check_at(left, 0, -10, 0, 1e-9);
+    check_at(right, 0, 10, 0, 1e-9);
+}

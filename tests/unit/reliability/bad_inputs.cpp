@@ -35,9 +35,10 @@ Messages load_midi(const std::string& path) {
 #endif
 
 #ifdef DUET_HAVE_DANCEPLAN
-// The project's salsa set: what a broken rules file is linted against, and the other way round.
-const char* const kSalsaRules = "media/salsa/rules.xml";
-const char* const kSalsaMoves = "media/salsa/moves.xml";
+// The thesis' salsa set, frozen: what a broken rules file is linted against, and the other way
+// round (media/salsa grows; the corpus's expectations should not change with it).
+const char* const kSalsaRules = "tests/fixtures/salsa_thesis/rules.xml";
+const char* const kSalsaMoves = "tests/fixtures/salsa_thesis/moves.xml";
 
 danceplan::Rules rules_at(const std::string& path) { return danceplan::load_rules(read_file(path), path); }
 danceplan::MoveSet moves_at(const std::string& path) { return danceplan::load_moves(read_file(path), path); }

@@ -8,8 +8,9 @@
 //       to the source folder ("error: tests/fixtures/bad/bvh/short_row.bvh:20: frame 2 ...").
 //       Every line must be produced exactly; with warning lines only, loading must not fail.
 // Other files in a kind's folder (a generator script, README) are not inputs.
-// xml inputs are chosen by name: rules_* (read, then linted against media/salsa/moves.xml),
-// moves_* (linted against media/salsa/rules.xml), plan_* (checked against both).
+// xml inputs are chosen by name: rules_* (read, then linted against the thesis' salsa moves,
+// tests/fixtures/salsa_thesis/moves.xml), moves_* (linted against its rules.xml), plan_*
+// (checked against both).
 // tests/fixtures/bad/lua holds Lua option-table cases, run by tests/lua/reliability_bad_lua.lua.
 #pragma once
 

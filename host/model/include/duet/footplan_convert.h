@@ -18,6 +18,10 @@
 // reported, and unless told otherwise its drift is taken out, spread over the move's steps of
 // each foot (each foot's k-th of n placements gets k/n of the correction), so both feet end the
 // move exactly where it began and the two dancers keep their planned relative placement.
+// A move that ends turned by a half turn (within `travel_degrees` of 180) is a place change on
+// purpose: the cross-body lead turns both dancers 180 degrees and puts each in the other's place.
+// Its footprints are kept as written, and it is no drift. (danceplan.lint warns when the partner
+// move danced with it does not change places too.)
 #pragma once
 
 #include "duet/danceplan.h"
@@ -41,6 +45,7 @@ struct FootplanOptions {
     bool correct_drift = true;   // take each move's drift out (see above)
     double drift_cm = 0.5;       // a move drifts when a foot ends farther than this from its start
     double drift_degrees = 0.5;  // ... or turned by more than this
+    double travel_degrees = 10;  // a move ending this close to a half turn changes places: kept as written
 };
 
 // A move (one run of plan beats of one ParentMove) whose footprints did not return.

@@ -1,0 +1,62 @@
+-- The salsa repertoire (issue 17): media/salsa lints clean, every generated plan obeys its rules
+-- (1000 seeds on the default song), and the default plan is varied: no leader move over 30 % of
+-- the moves, at least 10 different ones, the hands joined far less than all the time, and the
+-- partner's choice varying where a move has several Matches.
+local danceplan = require "danceplan"
+local pipeline = require "duet.pipeline"
+local d = pipeline.defaults()
+local rules = danceplan.load_rules(d.rules)
+local moves = danceplan.load_moves(d.moves)
+local problems = danceplan.lint(rules, moves)
+for _, p in ipairs(problems) do print(p.severity, p.message) end
+assert(#problems == 0, "media/salsa lints clean")
+local song = pipeline.load_song(d.song)
+
+-- The statistics of one plan: the top move's share, how many moves, how often hands are joined.
+local function stats(plan)
+  local s = plan:summary()
+  local top, distinct = 0, 0
+  for _, n in pairs(s.leader_moves) do
+    top = math.max(top, n)
+    distinct = distinct + 1
+  end
+  local joined, beats = 0, 0
+  for beat in plan:beats() do
+    beats = beats + 1
+    local l, p = beat.leader, beat.partner
+    if (l and l.ik ~= "None") or (p and p.ik ~= "None") then joined = joined + 1 end
+  end
+  return top / s.moves, distinct, joined / beats, s
+end
+
+local share, distinct, joined = stats(danceplan.generate { song = song, rules = rules, moves = moves, seed = d.seed })
+print(("default plan (seed %d): top move %.0f %%, %d different leader moves, hands joined %.0f %% of beats")
+  :format(d.seed, 100 * share, distinct, 100 * joined))
+assert(share <= 0.30, "no leader move takes more than 30 % of the default plan")
+assert(distinct >= 10, "at least 10 different leader moves in the default plan")
+assert(joined <= 0.75, "the hands are not joined all the time")
+
+local partner_for = {}  -- leader move -> set of partner moves danced with it
+local worst_share, fewest = 0, math.huge
+for seed = 1, 1000 do
+  local plan = danceplan.generate { song = song, rules = rules, moves = moves, seed = seed }
+  local found = plan:check(rules, moves)
+  assert(#found == 0, ("seed %d: the plan leaves the rules: %s"):format(seed, tostring(found[1] and found[1].message)))
+  local sh, n = stats(plan)
+  worst_share, fewest = math.max(worst_share, sh), math.min(fewest, n)
+  for beat in plan:beats() do
+    if beat.leader and beat.partner and beat.leader.move_beat == 1 then
+      local set = partner_for[beat.leader.move] or {}
+      set[beat.partner.move] = true
+      partner_for[beat.leader.move] = set
+    end
+  end
+end
+print(("1000 seeds: every plan obeys the rules; the top move's share at most %.0f %%, at least %d different moves")
+  :format(100 * worst_share, fewest))
+for _, m in ipairs { "PartnerRightTurn", "SuzieQ", "TurnRight" } do
+  local n = 0
+  for _ in pairs(partner_for[m] or {}) do n = n + 1 end
+  assert(n >= 2, m .. ": the partner's choice varies between its Matches")
+end
+print("danceplan_salsa_repertoire: ok")
