@@ -20,7 +20,8 @@ assert(s.song_beats == #song:beats(), ("the plan covers %d beats of %d"):format(
 -- the plan's relative steps accumulated by hand as README.md says ("Footplan CSV"; the danceplan's
 -- X, Z in the support foot's frame, Rot in degrees), from the neutral stances (the leader at the
 -- origin facing +X, left foot at z = -10; the partner 70 cm away facing him), each move's drift
--- taken out k/n at the k-th of n placements of a foot. Touch-downs on the song's beats.
+-- taken out k/n at the k-th of n placements of a foot, unless the move ends in a half turn (a
+-- place change, kept as written). Touch-downs on the song's beats.
 local function wrap(a)
   while a > math.pi do a = a - 2 * math.pi end
   while a <= -math.pi do a = a + 2 * math.pi end
@@ -35,9 +36,19 @@ local function expected_footprints(who, left, right)
   local function close_move()
     if not move then return end
     local turn, start_at, end_at = {}, move.start, {}
+    local degrees = 0
     for f = 0, 1 do
       end_at[f] = move.cur[f]
       turn[f] = wrap(end_at[f].yaw - start_at[f].yaw)
+      degrees = math.max(degrees, math.abs(math.deg(turn[f])))
+    end
+    -- A move ending in a half turn (within 10 degrees) is a place change, kept as written.
+    if degrees >= 170 then
+      for _, p in ipairs(move.placed) do
+        out[#out + 1] = { beat = p.beat, foot = p.foot, time = p.time, x = p.raw.x, z = p.raw.z, yaw = p.raw.yaw }
+      end
+      feet = { [0] = end_at[0], [1] = end_at[1] }
+      return
     end
     for _, p in ipairs(move.placed) do
       local f, a = p.foot, p.k / move.count[p.foot]
