@@ -100,9 +100,11 @@ TEST_CASE("synthesis with the built-in steps meets the goals on a generated plan
     CHECK(c.hip_median_cm >= 55);
     CHECK(c.hip_median_cm <= 90);
     CHECK(c.hip_p5_cm >= 40);
-    // The dancers stay where the plan puts them: no wandering off.
-    CHECK(el.root_wander_cm < 60);
-    CHECK(ep.root_wander_cm < 60);
+    // The dancers stay where the plan puts them: no wandering off. A place change (media/salsa's
+    // cross-body lead, dile que no) carries the partner across the slot, up to about 160 cm from
+    // where she started; the leader steps out of it, about 60 cm.
+    CHECK(el.root_wander_cm < 90);
+    CHECK(ep.root_wander_cm < 180);
 }
 
 TEST_CASE("synthesis is deterministic: same inputs and seed, the same BVH bytes") {
