@@ -13,6 +13,7 @@ PACKAGES=(
   liblua5.4-dev libtinyxml2-dev libglm-dev libedit-dev doctest-dev libbenchmark-dev
   libglfw3-dev libgl-dev libgl1-mesa-dri libegl-dev libimgui-dev libstb-dev libpng-dev
   libeigen3-dev libsndfile1-dev libfluidsynth-dev fluidsynth fluid-soundfont-gm
+  libtinygltf-dev nlohmann-json3-dev assimp-utils
   ffmpeg xvfb xauth xdotool
   clang libclang-rt-14-dev
 )

@@ -5,8 +5,8 @@
 --
 -- Loads the song, generates the danceplan, writes out/danceplan.xml and its chart, converts it
 -- to footplans, synthesizes both dancers (from the built-in example steps, or the BVH clips in
--- --mocap), joins their hands, writes out/leader.bvh and out/partner.bvh, renders out/duet.mp4
--- with the music (or opens the window with --view), and writes out/report.md.
+-- --mocap), joins their hands, writes out/leader.bvh, out/partner.bvh and out/duet.glb (glTF),
+-- renders out/duet.mp4 with the music (or opens the window with --view), and writes out/report.md.
 -- A mistake in the command line or an input file (a missing or unreadable song, rules or moves,
 -- an --out that cannot be a folder, an unknown option): one line, exit status 2, nothing written.
 local options = require "duet.options"

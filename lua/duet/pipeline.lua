@@ -258,6 +258,11 @@ function M.run(opts, log, inputs)
   r.partner:save_bvh(path "partner.bvh")
   r.files[#r.files + 1] = path "leader.bvh"
   r.files[#r.files + 1] = path "partner.bvh"
+  -- Both dancers as skinned bodies for any 3D tool (docs/gltf.md; Blender: tools/blender_import.py).
+  r.gltf = stage(log, "duet.glb", function()
+    return require("viewer").export { path = path "duet.glb", leader = r.leader, partner = r.partner }
+  end)
+  r.files[#r.files + 1] = path "duet.glb"
 
   r.evaluation = stage(log, "evaluation", function()
     return M.evaluate(r.leader, r.partner, r.fl, r.fp, r.song)

@@ -7,11 +7,15 @@ pkg_check_modules(FLUIDSYNTH REQUIRED fluidsynth)
 # Debian's libimgui-dev: a static, position-independent libimgui.a holding the core and the
 # backends (imgui_impl_glfw, imgui_impl_opengl3); its imgui.pc requires stb (libstb-dev).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+# Debian's libtinygltf-dev: the glTF 2.0 model and its .glb writer (gltf_export.cpp), a shared
+# library built with its JSON library (nlohmann-json3-dev, whose header tiny_gltf.h includes).
+find_package(TinyGLTF REQUIRED)
 add_library(duet_viewer_core STATIC
   audio.cpp audio_file.cpp quiet_drivers.cpp camera.cpp chart.cpp chart_overview.cpp context.cpp couple.cpp encoder.cpp frame_sink.cpp font.cpp footprints.cpp
-  image.cpp mannequin.cpp drawing.cpp render.cpp renderer.cpp scene.cpp window.cpp panel.cpp fluidsynth_loader.cpp)
+  gltf_export.cpp image.cpp mannequin.cpp drawing.cpp render.cpp renderer.cpp scene.cpp window.cpp panel.cpp fluidsynth_loader.cpp)
 target_link_libraries(duet_viewer_core PUBLIC libduet PkgConfig::VIEWER_DEPS PkgConfig::IMGUI duet_audio_file)
 target_link_libraries(duet_viewer_core PUBLIC ${CMAKE_DL_LIBS})
+target_link_libraries(duet_viewer_core PRIVATE TinyGLTF::TinyGLTF)
 target_include_directories(duet_viewer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${FLUIDSYNTH_INCLUDE_DIRS})
 
 duet_add_plugin(viewer SOURCES plugin.cpp wrap_viewer.cpp LIBS duet_viewer_core)

@@ -7,6 +7,11 @@ namespace duet::viewer {
 
 void Couple::finish(const Footplan* footplan) {
     clock = BeatClock(song.get(), plan.get());
+    // One body per skeleton: the partners usually share theirs.
+    leader_body = leader ? std::make_shared<const BodyMesh>(make_body_mesh(leader->skeleton)) : nullptr;
+    if (!partner) partner_body = nullptr;
+    else if (leader && same_body(leader->skeleton, partner->skeleton)) partner_body = leader_body;
+    else partner_body = std::make_shared<const BodyMesh>(make_body_mesh(partner->skeleton));
     if (footplan) prints = footprints_from_footplan(*footplan);
     else if (plan) prints = footprints_of(*plan, song.get());
     else prints = {};

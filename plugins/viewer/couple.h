@@ -4,6 +4,7 @@
 #include "footprints.h"
 
 #include "duet/beat_clock.h"
+#include "duet/body_mesh.h"
 #include "duet/danceplan.h"
 #include "duet/motion.h"
 #include "duet/song.h"
@@ -20,9 +21,11 @@ struct Couple {
     std::shared_ptr<const Song> song;       // may be null: beats from the plan's tempo
     Footprints prints;                      // filled by finish()
     BeatClock clock;                        // the song's and plan's clock (duet/beat_clock.h), by finish()
+    // The bodies drawn on the motions' skeletons (duet/body_mesh.h), by finish(); null without a motion.
+    std::shared_ptr<const BodyMesh> leader_body, partner_body;
 
-    // Sets the clock and the footprints (from `footplan` when given, else from the plan). Call
-    // again whenever song or plan change.
+    // Sets the clock, the footprints (from `footplan` when given, else from the plan) and the
+    // bodies. Call again whenever song, plan or motions change.
     void finish(const Footplan* footplan = nullptr);
     // The length of the show: the song's, else the longest motion's, else the plan's.
     double duration() const;

@@ -271,7 +271,8 @@ struct Renderer::Impl {
     GLuint floor_vao = 0, floor_vbo = 0;
     GLuint print_vao = 0, print_quad = 0, print_instances = 0;
     GLuint ui_vao = 0, ui_vbo = 0, atlas = 0;
-    std::vector<float> sphere_data, cylinder_data, print_data, ui_data;
+    GLuint body_vao = 0, body_vbo = 0, body_ibo = 0;
+    std::vector<float> sphere_data, cylinder_data, print_data, ui_data, body_data;
     const Font& font = Font::builtin();
 };
 
@@ -314,6 +315,19 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
     glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(8 * sizeof(float)));
     glVertexAttribDivisor(3, 1);
 
+    // The bodies: posed positions and normals interleaved, streamed each frame; the solid
+    // shader's per-instance model matrix and colour are constant attributes (set per body).
+    glGenVertexArrays(1, &r.body_vao);
+    glBindVertexArray(r.body_vao);
+    glGenBuffers(1, &r.body_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, r.body_vbo);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+    glGenBuffers(1, &r.body_ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r.body_ibo);
+
     glGenVertexArrays(1, &r.ui_vao);
     glBindVertexArray(r.ui_vao);
     glGenBuffers(1, &r.ui_vbo);
@@ -345,10 +359,10 @@ Renderer::~Renderer() {
         GLuint b[] = {m->vbo, m->ibo, m->instances};
         glDeleteBuffers(3, b);
     }
-    GLuint vaos[] = {r.floor_vao, r.print_vao, r.ui_vao};
-    glDeleteVertexArrays(3, vaos);
-    GLuint bufs[] = {r.floor_vbo, r.print_quad, r.print_instances, r.ui_vbo};
-    glDeleteBuffers(4, bufs);
+    GLuint vaos[] = {r.floor_vao, r.print_vao, r.ui_vao, r.body_vao};
+    glDeleteVertexArrays(4, vaos);
+    GLuint bufs[] = {r.floor_vbo, r.print_quad, r.print_instances, r.ui_vbo, r.body_vbo, r.body_ibo};
+    glDeleteBuffers(6, bufs);
     glDeleteTextures(1, &r.atlas);
     for (GLuint p : {r.solid, r.floor, r.print, r.ui}) glDeleteProgram(p);
 }
@@ -438,7 +452,28 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
         glDisable(GL_BLEND);
     }
 
-    // Bodies: each capsule is a cylinder and two spheres.
+    glUseProgram(r.solid);
+    glUniformMatrix4fv(glGetUniformLocation(r.solid, "view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
+    glm::vec3 eye = camera.eye();
+    glUniform3fv(glGetUniformLocation(r.solid, "eye"), 1, glm::value_ptr(eye));
+    // Bodies: each one skinned mesh (duet/body_mesh.h), posed by the scene.
+    glBindVertexArray(r.body_vao);
+    for (const Body& b : scene.bodies) {
+        r.body_data.resize(b.positions.size() * 6);
+        for (size_t v = 0; v < b.positions.size(); ++v) {
+            std::memcpy(&r.body_data[v * 6], &b.positions[v], 3 * sizeof(float));
+            std::memcpy(&r.body_data[v * 6 + 3], &b.normals[v], 3 * sizeof(float));
+        }
+        glBindBuffer(GL_ARRAY_BUFFER, r.body_vbo);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(r.body_data.size() * sizeof(float)), r.body_data.data(), GL_STREAM_DRAW);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(b.mesh->indices.size() * sizeof(uint32_t)), b.mesh->indices.data(),
+                     GL_STREAM_DRAW);
+        for (int c = 0; c < 4; ++c) glVertexAttrib4f(GLuint(2 + c), c == 0, c == 1, c == 2, c == 3);
+        glVertexAttrib3f(6, b.colour.r, b.colour.g, b.colour.b);
+        glDrawElements(GL_TRIANGLES, GLsizei(b.mesh->indices.size()), GL_UNSIGNED_INT, nullptr);
+    }
+
+    // The joined hands' links: each capsule is a cylinder and two spheres.
     r.sphere_data.clear();
     r.cylinder_data.clear();
     for (const Capsule& c : scene.capsules) {
@@ -450,10 +485,6 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
         glm::mat4 m = glm::translate(glm::mat4(1.0f), c.a) * rotate_y_to(d / len) * glm::scale(glm::mat4(1.0f), glm::vec3(c.radius, len, c.radius));
         push_instance(r.cylinder_data, m, c.colour);
     }
-    glUseProgram(r.solid);
-    glUniformMatrix4fv(glGetUniformLocation(r.solid, "view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
-    glm::vec3 eye = camera.eye();
-    glUniform3fv(glGetUniformLocation(r.solid, "eye"), 1, glm::value_ptr(eye));
     for (auto [mesh, data] : {std::pair{&r.sphere, &r.sphere_data}, std::pair{&r.cylinder, &r.cylinder_data}}) {
         if (data->empty()) continue;
         glBindVertexArray(mesh->vao);

@@ -1,4 +1,4 @@
-// renderer.h: draws a Scene with OpenGL 3.3 core — lit capsule bodies, the floor with its
+// renderer.h: draws a Scene with OpenGL 3.3 core — lit skinned bodies (duet/body_mesh.h), the floor with its
 // footprints, beat labels and the HUD — into the current framebuffer; and an offscreen target.
 #pragma once
 

@@ -19,48 +19,15 @@ std::vector<std::string> Hud::lines() const {
     return out;
 }
 
-float bone_radius(const std::string& n) {
-    auto has = [&](const char* s) { return n.find(s) != std::string::npos; };
-    auto ends = [&](const char* s) {
-        size_t k = std::char_traits<char>::length(s);
-        return n.size() >= k && n.compare(n.size() - k, k, s) == 0;
-    };
-    if (has("HipJoint") || n == "Hips") return 8.0f;
-    if (has("UpLeg")) return 7.0f;
-    if (ends("Leg")) return 5.5f;
-    if (has("Foot")) return 4.5f;
-    if (has("Toe")) return 3.5f;
-    if (has("LowerBack") || has("Spine")) return 11.0f;
-    if (has("Neck")) return 5.5f;
-    if (has("Head")) return 9.0f;
-    if (has("Shoulder")) return 5.5f;
-    if (has("ForeArm")) return 3.8f;
-    if (ends("Arm")) return 4.6f;
-    if (has("Hand") || has("Finger") || has("Thumb") || has("Wrist")) return 2.8f;
-    return 4.0f;
-}
-
-void add_body(std::vector<Capsule>& out, const Motion& m, double t, const glm::vec3& colour) {
+void add_body(std::vector<Body>& out, const Motion& m, const std::shared_ptr<const BodyMesh>& mesh, double t,
+              const glm::vec3& colour) {
     if (m.frames() == 0 || m.joints() == 0) return;
-    WorldPose pose = m.world_pose(t);
-    const Skeleton& sk = m.skeleton;
-    for (int j = 0; j < sk.size(); ++j) {
-        int p = sk.joints[size_t(j)].parent;
-        if (p >= 0) {
-            glm::vec3 a(pose.positions[size_t(p)]), b(pose.positions[size_t(j)]);
-            if (glm::length(b - a) > 0.5f) out.push_back({a, b, bone_radius(sk.joints[size_t(p)].name), colour});
-        }
-        if (sk.joints[size_t(j)].has_end_site) {
-            glm::vec3 a(pose.positions[size_t(j)]), b(end_site_position(sk, pose, j));
-            const std::string& name = sk.joints[size_t(j)].name;
-            if (name.find("Head") != std::string::npos) {
-                // The head: a sphere over the End Site segment rather than a thin stick.
-                out.push_back({(a + b) * 0.5f, (a + b) * 0.5f, 10.0f, colour});
-            } else if (glm::length(b - a) > 0.5f) {
-                out.push_back({a, b, std::min(bone_radius(name), 3.0f), colour});
-            }
-        }
-    }
+    Body body;
+    // A Couple made without finish() has no bodies yet: make this one on the spot.
+    body.mesh = mesh ? mesh : std::make_shared<const BodyMesh>(make_body_mesh(m.skeleton));
+    body.colour = colour;
+    pose_body(*body.mesh, m.world_pose(t), body.positions, body.normals);
+    out.push_back(std::move(body));
 }
 
 namespace {
@@ -160,8 +127,8 @@ glm::vec3 smoothed_focus(const Couple& c, double t) {
 
 Scene build_scene(const Couple& c, double t, const SceneOptions& o) {
     Scene s;
-    if (c.leader) add_body(s.capsules, *c.leader, t, s.palette.leader);
-    if (c.partner) add_body(s.capsules, *c.partner, t, s.palette.partner);
+    if (c.leader) add_body(s.bodies, *c.leader, c.leader_body, t, s.palette.leader);
+    if (c.partner) add_body(s.bodies, *c.partner, c.partner_body, t, s.palette.partner);
     const PlanBeat* now = beat_at(c, t);
     add_hands(s, c, now, t);
     for (const auto* motion : {c.leader.get(), c.partner.get()}) {

@@ -4,8 +4,11 @@
 
 #include "couple.h"
 
+#include "duet/body_mesh.h"
+
 #include <glm/glm.hpp>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,6 +29,13 @@ struct Palette {
 struct Capsule {
     glm::vec3 a{0.0f}, b{0.0f};
     float radius = 1;
+    glm::vec3 colour{1.0f};
+};
+
+// One dancer's body posed: the mesh's triangles over these positions and normals (world cm).
+struct Body {
+    std::shared_ptr<const BodyMesh> mesh;
+    std::vector<glm::vec3> positions, normals;
     glm::vec3 colour{1.0f};
 };
 
@@ -62,7 +72,8 @@ struct SceneOptions {
 };
 
 struct Scene {
-    std::vector<Capsule> capsules;     // both bodies and the joined-hands links
+    std::vector<Body> bodies;          // both dancers
+    std::vector<Capsule> capsules;     // the joined-hands links
     std::vector<FloorPrint> prints;    // footprints to draw, back to front is irrelevant (flat)
     std::vector<glm::vec3> shadows;    // a soft disc under each dancer (x, z, radius)
     std::vector<Label> labels;
@@ -71,10 +82,9 @@ struct Scene {
     Palette palette;
 };
 
-// The radius (cm) of the bone that leaves a joint of this name (CMU names; 4 cm otherwise).
-float bone_radius(const std::string& joint_name);
-// The capsules of one body posed at time t.
-void add_body(std::vector<Capsule>& out, const Motion& motion, double t, const glm::vec3& colour);
+// One body posed at time t (nothing for a motion without frames or joints).
+void add_body(std::vector<Body>& out, const Motion& motion, const std::shared_ptr<const BodyMesh>& mesh, double t,
+              const glm::vec3& colour);
 // The whole scene at time t.
 Scene build_scene(const Couple& couple, double t, const SceneOptions& options = {});
 // The HUD values at time t.

@@ -1,13 +1,16 @@
 // The viewer module: viewer.show{}, viewer.render{}, viewer.snapshot{}, viewer.chart(),
-// viewer.mannequin{}. Thin: reads options, calls the domain code, returns plain tables.
+// viewer.mannequin{}, viewer.export{}. Thin: reads options, calls the domain code, returns plain tables.
 #include "chart.h"
 #include "couple.h"
+#include "gltf_export.h"
+#include "scene.h"
 #include "mannequin.h"
 #include "render.h"
 #include "window.h"
 #include "audio.h"
 
 #include "duet/files.h"
+#include "duet/text.h"
 #include "duet/lua_classes.h"
 #include "duet/luax.h"
 
@@ -199,6 +202,36 @@ int w_mannequin(lua_State* L) {
     });
 }
 
+// viewer.export{path = "out/duet.glb", leader = m, partner = m} -> {path, bytes, skins, joints,
+// frames, seconds, vertices, triangles}: the dancers as one glTF binary (gltf_export.h), each in
+// the viewer's colour.
+int w_export(lua_State* L) {
+    return lua::guard(L, [&] {
+        lua::Options o(L, 1, "viewer.export", {"path", "leader", "partner"});
+        o.require("path");
+        const std::string path = o.string("path", "");
+        if (extension_of(path) != "glb") o.fail("path", "a path ending in .glb (glTF binary)");
+        auto leader = o.object<Motion>("leader");
+        auto partner = o.object<Motion>("partner");
+        if (!leader && !partner) throw lua::ArgError("viewer.export: nothing to export (give leader and/or partner)");
+        const Palette palette;
+        std::vector<GltfDancer> dancers;
+        if (leader) dancers.push_back({"leader", leader.get(), palette.leader});
+        if (partner) dancers.push_back({"partner", partner.get(), palette.partner});
+        const GltfSummary s = save_glb(path, dancers);
+        lua_createtable(L, 0, 8);
+        lua::set_field(L, "path", path);
+        lua::set_field(L, "bytes", (long long)s.bytes);
+        lua::set_field(L, "skins", s.skins);
+        lua::set_field(L, "joints", s.joints);
+        lua::set_field(L, "frames", s.frames);
+        lua::set_field(L, "seconds", s.seconds);
+        lua::set_field(L, "vertices", s.vertices);
+        lua::set_field(L, "triangles", s.triangles);
+        return 1;
+    });
+}
+
 // The regenerate callback for the window: calls the Lua function with (seed, ik) and expects
 // (leader, partner, plan [, {leader_footplan, partner_footplan}]) back; the footprints come from
 // the footplans when given (as couple_from's do), else from the plan. Runs inside show(), i.e.
@@ -284,6 +317,7 @@ const luaL_Reg kFunctions[] = {
     {"snapshot", w_snapshot},
     {"chart", w_chart},
     {"mannequin", w_mannequin},
+    {"export", w_export},
     {nullptr, nullptr},
 };
 

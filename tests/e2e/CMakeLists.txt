@@ -31,3 +31,13 @@ set_tests_properties(e2e.quiet_audio PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 add_test(NAME e2e.view_regenerate
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_regenerate.sh $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e.view_regenerate PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The main job's out/duet.glb read by real tools (docs/gltf.md): Debian's assimp (assimp-utils;
+# skipped without it), and Blender through tools/blender_import.py, the feet on the footplan
+# within 1 cm (skipped without Blender). Each runs the main job without video.
+add_test(NAME e2e.gltf_assimp
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf_assimp.sh $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR})
+add_test(NAME e2e.gltf_blender
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf_blender.sh $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e.gltf_assimp e2e.gltf_blender PROPERTIES
+  LABELS no-sanitizer SKIP_RETURN_CODE 77 TIMEOUT 900 ENVIRONMENT "${DUET_TEST_ENV}")

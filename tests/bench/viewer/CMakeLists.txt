@@ -3,3 +3,5 @@
 duet_add_benchmark(bench_viewer SOURCES bench_viewer.cpp LIBS duet_viewer_core benchmark::benchmark_main)
 # bench_chart: the chart of a 30-minute song, SVG and PNG pages (no OpenGL).
 duet_add_benchmark(bench_chart SOURCES bench_chart.cpp LIBS duet_viewer_core duet_danceplan_core benchmark::benchmark_main)
+# bench_gltf: the .glb of a 3-minute duet at 60 fps (goal: at most 1 s).
+duet_add_benchmark(bench_gltf SOURCES bench_gltf.cpp LIBS duet_viewer_core benchmark::benchmark_main)

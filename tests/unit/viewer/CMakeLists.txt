@@ -1,7 +1,9 @@
-# viewer_tests: the Lua-free domain code (footprints, scene, chart, PNG, ffmpeg arguments, audio files).
+# viewer_tests: the Lua-free domain code (footprints, scene, chart, PNG, ffmpeg arguments, audio
+# files, the glTF export, read back with tinygltf's loader).
+find_package(TinyGLTF REQUIRED)
 duet_add_test(viewer_tests
-  SOURCES test_footprints.cpp test_scene.cpp test_image.cpp test_audio_file.cpp
-  LIBS duet_viewer_core)
+  SOURCES test_footprints.cpp test_scene.cpp test_image.cpp test_audio_file.cpp test_gltf.cpp
+  LIBS duet_viewer_core TinyGLTF::TinyGLTF)
 
 # viewer_gl_tests: rendering checked by pixels, frames and video, under Xvfb (xvfb-run -a) so
 # that both the EGL and the hidden-GLFW contexts are exercised. Skips (77) without a context.

@@ -31,21 +31,31 @@ int count_colour(const Scene& s, const glm::vec3& c) {
 
 } // namespace
 
-TEST_CASE("each body is one capsule per bone in its dancer's colour, hands linked when the plan joins them") {
+TEST_CASE("each body is one skinned mesh in its dancer's colour, hands linked when the plan joins them") {
     Couple c = mambo_couple(false);
     Scene s = build_scene(c, 0.1);
-    int bones = 0;
-    // Zero-length bones (the built-in skeleton's LHipJoint, LowerBack) draw nothing.
-    for (const auto& j : c.leader->skeleton.joints)
-        bones += (j.parent >= 0 && glm::length(j.offset) > 0.5) + (j.has_end_site && glm::length(j.end_site) > 0.5);
-    CHECK(count_colour(s, s.palette.leader) == bones);
-    CHECK(count_colour(s, s.palette.partner) == bones);
+    REQUIRE(s.bodies.size() == 2);
+    CHECK(s.bodies[0].colour == s.palette.leader);
+    CHECK(s.bodies[1].colour == s.palette.partner);
+    CHECK(s.bodies[0].mesh == c.leader_body);
+    CHECK(c.partner_body == c.leader_body);  // one skeleton, one body
+    CHECK(s.bodies[0].positions.size() == size_t(c.leader_body->vertices()));
     CHECK(count_colour(s, s.palette.hands) == 2);  // IK Both: two links
-    // The leader's head is up near 170 cm, centred over his root.
-    float top = 0;
-    for (const auto& cap : s.capsules)
-        if (cap.colour == s.palette.leader) top = std::max(top, cap.a.y + cap.radius);
-    CHECK(top == doctest::Approx(175).epsilon(0.05));
+    // The leader's head is up near 167 cm, his soles on the floor, and he is posed (his arms
+    // forward and down, no longer the rest pose's T).
+    float top = 0, bottom = 1e9f, reach = 0;
+    for (const glm::vec3& p : s.bodies[0].positions) {
+        top = std::max(top, p.y);
+        bottom = std::min(bottom, p.y);
+        reach = std::max(reach, std::abs(p.z));
+    }
+    CHECK(top == doctest::Approx(167).epsilon(0.03));
+    CHECK(std::abs(bottom) < 3.5f);
+    CHECK(reach < 60);
+    // The partner stands 70 cm away.
+    glm::vec3 centre(0.0f);
+    for (const glm::vec3& p : s.bodies[1].positions) centre += p / float(s.bodies[1].positions.size());
+    CHECK(centre.x == doctest::Approx(duet::kPartnerDistance).epsilon(0.1));
 }
 
 TEST_CASE("no hands are linked before the first beat or when the plan has none") {
@@ -98,13 +108,6 @@ TEST_CASE("without a song the HUD counts from the plan's tempo") {
     CHECK(h.count == 3);
     CHECK(h.bar == 3);
     CHECK(h.bpm == doctest::Approx(180));
-}
-
-TEST_CASE("bone radii follow the CMU joint names") {
-    CHECK(bone_radius("LeftUpLeg") > bone_radius("LeftLeg"));
-    CHECK(bone_radius("Spine1") > bone_radius("LeftArm"));
-    CHECK(bone_radius("LeftArm") > bone_radius("LeftForeArm"));
-    CHECK(bone_radius("Unknown") == doctest::Approx(4));
 }
 
 TEST_CASE("camera presets: the top view looks straight down, orbit limits the pitch") {
