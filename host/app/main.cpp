@@ -14,6 +14,7 @@
 #include "duet/error.h"
 #include "duet/host.h"
 #include "duet/lua_host.h"
+#include "interrupt.h"
 #include "repl.h"
 
 namespace {
@@ -117,16 +118,17 @@ int list_plugins(duet::Host& host) {
 // Runs what the command line asks for; returns the exit status.
 int run(lua_State* L, int argc, char** argv, const CommandLine& cl) {
     set_arg_table(L, argc, argv, cl.script);
+    // Ctrl-C stops a running script or chunk with "interrupted!" (exit 1), as in the REPL.
     for (const auto& chunk : cl.chunks)
-        if (duet::run_string(L, chunk, "=(command line)") != LUA_OK) return 1;
+        if (duet::run_string(L, chunk, "=(command line)", duet::app::call_interruptible) != LUA_OK) return 1;
     if (cl.script) {
-        if (duet::run_file(L, argv[cl.script]) != LUA_OK) return 1;
+        if (duet::run_file(L, argv[cl.script], duet::app::call_interruptible) != LUA_OK) return 1;
     }
     bool ran_something = cl.script || !cl.chunks.empty();
     if (cl.interactive) return duet::app::repl(L);
     if (!ran_something) {
         if (isatty(STDIN_FILENO)) return duet::app::repl(L);
-        return duet::run_file(L, "-") == LUA_OK ? 0 : 1;
+        return duet::run_file(L, "-", duet::app::call_interruptible) == LUA_OK ? 0 : 1;
     }
     return 0;
 }

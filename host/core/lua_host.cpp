@@ -260,19 +260,19 @@ static int push_script_args(lua_State* L) {
     return n;
 }
 
-int run_file(lua_State* L, const std::string& path) {
+int run_file(lua_State* L, const std::string& path, ChunkCall call) {
     const char* fname = (path.empty() || path == "-") ? nullptr : path.c_str();
     int status = luaL_loadfile(L, fname);
     if (status == LUA_OK) {
         int n = push_script_args(L);
-        status = call_with_traceback(L, n, 0);
+        status = call(L, n, 0);
     }
     return report(L, status);
 }
 
-int run_string(lua_State* L, const std::string& code, const std::string& name) {
+int run_string(lua_State* L, const std::string& code, const std::string& name, ChunkCall call) {
     int status = luaL_loadbuffer(L, code.data(), code.size(), name.c_str());
-    if (status == LUA_OK) status = call_with_traceback(L, 0, 0);
+    if (status == LUA_OK) status = call(L, 0, 0);
     return report(L, status);
 }
 

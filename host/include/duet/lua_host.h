@@ -22,9 +22,13 @@ int call_with_traceback(lua_State* L, int nargs, int nresults);
 // Prints the error message at the top of the stack (if any) to stderr and pops it.
 int report(lua_State* L, int status);
 
+// How a loaded chunk is called: call_with_traceback, or one that also handles Ctrl-C (duet's
+// executable passes its call_interruptible, so that a running script stops with "interrupted!").
+using ChunkCall = int (*)(lua_State* L, int nargs, int nresults);
+
 // Loads and runs a file ("-" or empty: standard input), passing the values in `arg` as `...`.
-int run_file(lua_State* L, const std::string& path);
+int run_file(lua_State* L, const std::string& path, ChunkCall call = call_with_traceback);
 // Loads and runs a string as a chunk named `name`.
-int run_string(lua_State* L, const std::string& code, const std::string& name);
+int run_string(lua_State* L, const std::string& code, const std::string& name, ChunkCall call = call_with_traceback);
 
 } // namespace duet

@@ -1,7 +1,13 @@
 // The duet command line: scripts and arguments, chunks, standard input, exit statuses.
 #include <doctest/doctest.h>
 
+#include <fcntl.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <iterator>
 
 #include <cstdio>
 #include <cstdlib>
@@ -87,5 +93,40 @@ TEST_CASE("command line") {
         Result r = duet_run("-e 'require \"init_fails\"' --plugin-path " + fixtures);
         CHECK(r.status == 1);
     }
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("Ctrl-C stops a running script with \"interrupted!\" and exit status 1, not by the signal") {
+    if (!std::getenv("DUET_EXE")) {
+        MESSAGE("DUET_EXE is not set: run through ctest");
+        return;
+    }
+    const std::string dir = duet::test::temp_dir("cli-interrupt");
+    std::ofstream(dir + "/loop.lua") << "io.stdout:write('started\\n') io.stdout:flush()\nwhile true do end\n";
+    const std::string log = dir + "/log";
+    const pid_t pid = fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        dup2(fd, 1);
+        dup2(fd, 2);
+        signal(SIGINT, SIG_DFL);
+        execl(std::getenv("DUET_EXE"), "duet", (dir + "/loop.lua").c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    auto output = [&] {
+        std::ifstream f(log);
+        return std::string(std::istreambuf_iterator<char>(f), {});
+    };
+    for (int i = 0; i < 500 && output().find("started") == std::string::npos; ++i) usleep(10000);
+    REQUIRE(output().find("started") != std::string::npos);
+    usleep(100000);  // into the loop
+    kill(pid, SIGINT);
+    int status = 0;
+    REQUIRE(waitpid(pid, &status, 0) == pid);
+    CHECK(WIFEXITED(status));  // not killed by SIGINT
+    CHECK(WEXITSTATUS(status) == 1);
+    CHECK(output().find("duet: interrupted!") != std::string::npos);
+    CHECK(output().find("loop.lua:2: in main chunk") != std::string::npos);
     std::filesystem::remove_all(dir);
 }
