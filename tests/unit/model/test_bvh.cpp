@@ -164,8 +164,14 @@ TEST_CASE("BVH: a file we write imports into Blender (where blender is installed
     const std::string dir = test::temp_dir("blender");
     const std::string path = dir + "/mambo.bvh";
     write_bvh(path, make_builtin_clips()[0].motion);
-    const std::string cmd = "blender -b --factory-startup --python-expr \"import bpy,sys; "
-                            "r=bpy.ops.import_anim.bvh(filepath='" + path + "'); "
-                            "sys.exit(0 if 'FINISHED' in r else 3)\" > " + dir + "/log 2>&1";
+    // Through tools/blender_import.py's import_bvh, which mends the 'rU' bug of Debian 12's
+    // Blender 3.4 importer (docs/blender.md); --python-exit-code: an exception fails the test.
+    const std::string tool = test::source_dir() + "/tools/blender_import.py";
+    const std::string cmd = "blender -b --factory-startup --python-exit-code 4 --python-expr \"import sys, importlib.util; "
+                            "s = importlib.util.spec_from_file_location('tool', '" + tool + "'); "
+                            "m = importlib.util.module_from_spec(s); s.loader.exec_module(m); "
+                            "a = m.import_bvh(['" + path + "']); "
+                            "sys.exit(0 if len(a) == 1 and a[0].type == 'ARMATURE' and len(a[0].data.bones) == 31 else 3)\" > " +
+                            dir + "/log 2>&1";
     CHECK(std::system(cmd.c_str()) == 0);
 }
