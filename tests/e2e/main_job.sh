@@ -29,7 +29,7 @@ fi
 
 # 1. The full job with the video.
 "$duet" scripts/salsa.lua --out "$tmp/a" --seed 7 > "$tmp/a.log" 2>&1 || { cat "$tmp/a.log"; fail "the main job failed"; }
-for f in danceplan.xml danceplan.svg leader.footplan.csv partner.footplan.csv leader.bvh partner.bvh duet.mp4 duet.png report.md; do
+for f in danceplan.xml danceplan.svg leader.footplan.csv partner.footplan.csv leader.bvh partner.bvh duet.glb duet.mp4 duet.png report.md; do
   [ -s "$tmp/a/$f" ] || fail "out/$f is missing"
 done
 grep -q "all goals met" "$tmp/a.log" || { cat "$tmp/a.log"; fail "goals missed"; }
@@ -38,7 +38,7 @@ ls "$tmp/a" | grep -q '\.tmp-' && fail "a temporary file was left behind"
 
 # 2. The same seed again (without the video): byte-identical plan, footplans and motion.
 "$duet" scripts/salsa.lua --out "$tmp/b" --seed 7 --no-video > "$tmp/b.log" 2>&1 || { cat "$tmp/b.log"; fail "second run failed"; }
-for f in danceplan.xml leader.footplan.csv partner.footplan.csv leader.bvh partner.bvh; do
+for f in danceplan.xml leader.footplan.csv partner.footplan.csv leader.bvh partner.bvh duet.glb; do
   cmp -s "$tmp/a/$f" "$tmp/b/$f" || fail "$f differs between two runs with the same seed"
 done
 [ -e "$tmp/b/duet.mp4" ] && fail "--no-video wrote a video"
