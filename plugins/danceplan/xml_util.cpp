@@ -50,6 +50,9 @@ XmlFile::XmlFile(std::string_view bytes, std::string path, const char* root_name
                                           std::to_string(kMaxXmlBytes) + " accepted)"));
     if (const void* nul = std::memchr(bytes.data(), 0, bytes.size()))
         throw Error(at_byte(path_, static_cast<const char*>(nul) - bytes.data(), "NUL byte (expected XML text)"));
+    // An empty file (or only white space) says what belongs in it rather than tinyxml2's name.
+    if (bytes.find_first_not_of(" \t\r\n") == std::string_view::npos)
+        throw Error(at_line(path_, 0, std::string("empty (expected <") + root_name + ">)"));
     if (doc_.Parse(bytes.data(), bytes.size()) != tinyxml2::XML_SUCCESS) {
         auto id = doc_.ErrorID();
         std::string what = id == tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED

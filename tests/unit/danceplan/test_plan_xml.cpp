@@ -136,7 +136,8 @@ TEST_CASE("plan format errors name the file, line and element") {
     CHECK(message("<DancePlan Moves=\"1\" BeatsPerSecond=\"1\">\n<LeaderStep DanceBeat=\"1\" ParentMove=\"M\" MoveBeat=\"1\" Foot=\"0\" X=\"1\" Z=\"0\" Rot=\"0\" Time=\"2\" />\n"
                   "<EmptyBeat DanceBeat=\"2\" Time=\"1\" />\n</DancePlan>") ==
           "p.xml:3: <EmptyBeat>: Time=\"1\" is before the previous beat's 2 (expected times that never go back)");
-    CHECK(message("") == "p.xml: malformed XML (XML_ERROR_EMPTY_DOCUMENT)");
+    CHECK(message("") == "p.xml: empty (expected <DancePlan>)");
+    CHECK(message(" \n\t\n") == "p.xml: empty (expected <DancePlan>)");
     CHECK(message("<DancePlan Moves=\"1\" BeatsPerSecond=\"1\">\n<LeaderStep DanceBeat=\"1\" ParentMove=\"M\" MoveBeat=\"1\" Foot=\"0\" X=\"1\" Z=\"0\" Rot=\"0\" IK=\"1\" IKGrip=\"fist\" />\n</DancePlan>") ==
           "p.xml:2: <LeaderStep>: IKGrip=\"fist\" (expected one of: palm, cup, closed)");
     CHECK(message(std::string(kMaxXmlBytes + 1, ' ')).find("file too large") != std::string::npos);
