@@ -13,6 +13,15 @@ const char* ik_hand_name(IKHand hand) {
     return "None";
 }
 
+const char* grip_name(Grip grip) {
+    switch (grip) {
+    case Grip::Cup: return "cup";
+    case Grip::Closed: return "closed";
+    case Grip::Palm: break;
+    }
+    return "palm";
+}
+
 static bool same_letters(std::string_view a, std::string_view b) {
     if (a.size() != b.size()) return false;
     for (size_t i = 0; i < a.size(); ++i) {

@@ -109,10 +109,11 @@ MoveStep read_step(const XmlFile& f, const XMLElement& e, const Move& move) {
         } else {
             if (have_ik) f.fail(c, "second <IK> in one step (expected at most one)");
             have_ik = true;
-            f.check_attributes(c, {"Hand", "Target"});
+            f.check_attributes(c, {"Hand", "Target", "Grip"});
             static constexpr IKHand hands[] = {IKHand::Both, IKHand::Left, IKHand::Right};
             s.ik.hand = hands[f.choice(c, "Hand", {"Both", "Left", "Right"})];
             if (c.Attribute("Target")) s.ik.target = f.name(c, "Target");
+            if (c.Attribute("Grip")) s.ik.grip = read_grip(f, c, "Grip");
         }
     });
     return s;

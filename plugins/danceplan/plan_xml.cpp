@@ -31,6 +31,7 @@ void read_step_body(const XmlFile& f, const XMLElement& e, PlanStep& s, bool ik_
     s.rot = f.number(e, "Rot");
     if (ik_required || e.Attribute("IK")) s.ik.hand = ik_code(f, e);
     if (e.Attribute("IKTarget")) s.ik.target = f.name(e, "IKTarget");
+    if (e.Attribute("IKGrip")) s.ik.grip = read_grip(f, e, "IKGrip");
 }
 
 class PlanReader {
@@ -38,7 +39,7 @@ public:
     PlanReader(const XmlFile& f, DancePlan& plan) : f_(f), plan_(plan) {}
 
     void leader(const XMLElement& e) {
-        f_.check_attributes(e, {"DanceBeat", "ParentMove", "MoveBeat", "Foot", "X", "Z", "Rot", "IK", "IKTarget", "Time"});
+        f_.check_attributes(e, {"DanceBeat", "ParentMove", "MoveBeat", "Foot", "X", "Z", "Rot", "IK", "IKTarget", "IKGrip", "Time"});
         PlanBeat& b = start(e);
         PlanStep s;
         s.move_beat = f_.integer(e, "MoveBeat", 1, kMaxMoveBeats);
@@ -46,7 +47,7 @@ public:
         b.leader = std::move(s);
         f_.for_each_child(e, {"PartnerStep"}, [&](const XMLElement& p) {
             if (b.partner) f_.fail(p, "second <PartnerStep> on beat " + std::to_string(b.beat) + " (expected at most one)");
-            f_.check_attributes(p, {"ParentMove", "Foot", "X", "Z", "Rot", "IK", "IKTarget", "MoveBeat"});
+            f_.check_attributes(p, {"ParentMove", "Foot", "X", "Z", "Rot", "IK", "IKTarget", "IKGrip", "MoveBeat"});
             PlanStep ps;
             ps.move_beat = p.Attribute("MoveBeat") ? f_.integer(p, "MoveBeat", 1, kMaxMoveBeats) : b.leader->move_beat;
             read_step_body(f_, p, ps, false);
@@ -55,7 +56,7 @@ public:
     }
 
     void partner_alone(const XMLElement& e) {
-        f_.check_attributes(e, {"DanceBeat", "ParentMove", "MoveBeat", "Foot", "X", "Z", "Rot", "IK", "IKTarget", "Time"});
+        f_.check_attributes(e, {"DanceBeat", "ParentMove", "MoveBeat", "Foot", "X", "Z", "Rot", "IK", "IKTarget", "IKGrip", "Time"});
         PlanBeat& b = start(e);
         f_.for_each_child(e, {}, [](const XMLElement&) {});
         PlanStep s;
@@ -166,8 +167,10 @@ void step_body(std::string& out, const PlanStep& s) {
     attr(out, "Rot", s.rot);
 }
 
+// IKTarget and IKGrip only when not the defaults: old files read and write back unchanged.
 void ik_target(std::string& out, const PlanStep& s) {
     if (s.ik.target != "Opposite") attr(out, "IKTarget", s.ik.target);
+    if (s.ik.grip != Grip::Palm) attr(out, "IKGrip", grip_name(s.ik.grip));
 }
 
 void time(std::string& out, const PlanBeat& b) {

@@ -185,4 +185,9 @@ int XmlFile::choice(const XMLElement& e, const char* attr, std::initializer_list
     fail(e, std::string(attr) + "=" + quoted(v) + " (expected one of: " + join(choices) + ")");
 }
 
+Grip read_grip(const XmlFile& f, const XMLElement& e, const char* attr) {
+    static constexpr Grip grips[] = {Grip::Palm, Grip::Cup, Grip::Closed};
+    return grips[f.choice(e, attr, {"palm", "cup", "closed"})];
+}
+
 } // namespace duet::danceplan

@@ -5,6 +5,8 @@
 // trailing junk, no "inf"); unknown attributes and elements are refused with the valid names.
 #pragma once
 
+#include "duet/danceplan.h"
+
 #include <tinyxml2.h>
 
 #include <initializer_list>
@@ -62,6 +64,10 @@ private:
     tinyxml2::XMLDocument doc_;
     const tinyxml2::XMLElement* root_ = nullptr;
 };
+
+// A grip name (duet/danceplan.h: palm, cup, closed; any case) from attribute `attr`; a wrong
+// value fails with file:line and the valid names.
+Grip read_grip(const XmlFile& f, const tinyxml2::XMLElement& e, const char* attr);
 
 // Exact number parsing shared with the Lua side: the whole string must be the number.
 bool parse_integer(std::string_view s, long long& out);

@@ -31,6 +31,7 @@ DancePlan random_plan(Random& rng) {
         s.rot = rng.below(2) ? -179.0 : rng.uniform() * 360 - 180;
         s.ik.hand = IKHand(rng.below(4));
         if (rng.below(4) == 0) s.ik.target = "Hip";
+        if (rng.below(4) == 0) s.ik.grip = Grip(rng.below(3));
         return s;
     };
     int n = int(rng.below(40));
@@ -91,6 +92,34 @@ TEST_CASE("partner-only and empty beats use the extension elements") {
     CHECK(load_plan(bytes, "x") == p);
 }
 
+TEST_CASE("the grip: <IK Grip> in the moves file, IKGrip in the plan only when not palm") {
+    std::string moves = read_file(dptest::source_file("media/salsa/moves.xml"));
+    const std::string ik = "<IK Hand=\"Both\" Target=\"Opposite\" />";
+    size_t at = moves.find(ik);
+    REQUIRE(at != std::string::npos);
+    moves.replace(at, ik.size(), "<IK Hand=\"Both\" Target=\"Opposite\" Grip=\"Cup\" />");
+    MoveSet m = load_moves(moves, "moves.xml");
+    int cups = 0, palms = 0;
+    for (const Move& mv : m.moves)
+        for (const MoveStep& st : mv.steps) {
+            cups += st.ik.grip == Grip::Cup;
+            palms += st.ik.on() && st.ik.grip == Grip::Palm;
+        }
+    CHECK(cups == 1);
+    CHECK(palms > 0);  // no Grip: palm
+
+    DancePlan p;
+    PlanBeat a;
+    a.beat = 1;
+    a.leader = PlanStep{"Mambo", 1, 0, 20, -20, 0, {IKHand::Both, "Opposite", Grip::Closed}};
+    a.partner = PlanStep{"Mambo_P", 1, 1, -20, 20, 0, {IKHand::Both, "Opposite"}};
+    p.beats = {a};
+    std::string bytes = save_plan(p);
+    CHECK(bytes.find("Rot=\"0\" IK=\"1\" IKGrip=\"closed\">") != std::string::npos);
+    CHECK(bytes.find("IK=\"1\" />") != std::string::npos);  // the partner's palm: no attribute
+    CHECK(load_plan(bytes, "x") == p);
+}
+
 TEST_CASE("plan format errors name the file, line and element") {
     auto message = [](const std::string& xml) {
         try {
@@ -108,5 +137,7 @@ TEST_CASE("plan format errors name the file, line and element") {
                   "<EmptyBeat DanceBeat=\"2\" Time=\"1\" />\n</DancePlan>") ==
           "p.xml:3: <EmptyBeat>: Time=\"1\" is before the previous beat's 2 (expected times that never go back)");
     CHECK(message("") == "p.xml: malformed XML (XML_ERROR_EMPTY_DOCUMENT)");
+    CHECK(message("<DancePlan Moves=\"1\" BeatsPerSecond=\"1\">\n<LeaderStep DanceBeat=\"1\" ParentMove=\"M\" MoveBeat=\"1\" Foot=\"0\" X=\"1\" Z=\"0\" Rot=\"0\" IK=\"1\" IKGrip=\"fist\" />\n</DancePlan>") ==
+          "p.xml:2: <LeaderStep>: IKGrip=\"fist\" (expected one of: palm, cup, closed)");
     CHECK(message(std::string(kMaxXmlBytes + 1, ' ')).find("file too large") != std::string::npos);
 }

@@ -29,9 +29,20 @@ const char* ik_hand_name(IKHand hand);
 // false when it names none of them.
 bool ik_hand_from_name(std::string_view name, IKHand& hand);
 
+// How joined hands hold each other (the moves file's <IK Grip>, the plan file's IKGrip):
+// Palm = open hands, palms touching (the leader's up, the partner's down); Cup = the leader's
+// fingers hold the partner's from below; Closed = the closed hold: the leader's right hand on
+// the partner's back at shoulder-blade height, her left hand on his right shoulder, his left
+// and her right joined at about shoulder height.
+enum class Grip : int { Palm = 0, Cup = 1, Closed = 2 };
+
+// "palm", "cup", "closed".
+const char* grip_name(Grip grip);
+
 struct IKState {
     IKHand hand = IKHand::None;
     std::string target = "Opposite";  // the other dancer's corresponding wrist by default
+    Grip grip = Grip::Palm;
     bool on() const { return hand != IKHand::None; }
     bool operator==(const IKState&) const = default;
 };
