@@ -109,8 +109,16 @@ function M.markdown(r)
       fmt(c.hip_min_cm, "%.1f"), fmt(c.hip_max_cm, "%.1f"), fmt(c.facing_fraction and 100 * c.facing_fraction, "%.0f")))
   if r.hands then
     w()
-    w(("Hands: %d arm solves over %d frames (%d short of their target); joined wrists at most %.2f cm apart while IK is fully on.")
-      :format(r.hands.solved_arms or 0, r.hands.frames or 0, r.hands.short_of_target or 0, r.hands.worst_joined_gap or 0))
+    local h = r.hands
+    local function share(n, d) return 100 * (n or 0) / math.max(1, d or 0) end
+    w(("Hands: %d arm solves over %d frames (%d = %.2f%% short of their target, goal at most 0.5%%); joined palms at most %.2f cm apart while IK is fully on.")
+      :format(h.solved_arms or 0, h.frames or 0, h.short_of_target or 0, share(h.short_of_target, h.solved_arms), h.worst_joined_gap or 0))
+    w()
+    w(("Hands held in %d frames: closest leader–partner wrist pair median %.1f cm (goal 10–22); palms facing (normals ≥ 150° apart) in %.1f%% of held pairs (goal ≥ 90%%); palm contact gap ≤ 2 cm in %.1f%% (goal ≥ 99%%).")
+      :format(h.held_frames or 0, h.held_wrist_median or 0, 100 * (h.palms_facing or 0), 100 * (h.contact_within_2cm or 0)))
+    w()
+    w(("Elbows (all four arms, %d arm frames): bent backwards %d frames (goal 0), off the hinge plane by more than 45° %.2f%% (goal ≤ 1%%), locked straight (> 170°) %.2f%% (goal ≤ 5%%).")
+      :format(h.elbow_frames or 0, h.elbow_backwards or 0, share(h.elbow_off_hinge, h.elbow_frames), share(h.elbow_straight, h.elbow_frames)))
   end
   if r.popping then
     w()

@@ -41,20 +41,22 @@ const HandSpan* span_at(const std::vector<HandSpan>& spans, double t, double ble
     return best;
 }
 
-void add_span(std::vector<HandSpan>& spans, double start, double end, const std::string& target) {
+void add_span(std::vector<HandSpan>& spans, double start, double end, const std::string& target, Grip grip) {
     if (!(end > start)) return;
-    if (!spans.empty() && spans.back().target == target && std::abs(spans.back().end - start) < 1e-9) {
+    if (!spans.empty() && spans.back().target == target && spans.back().grip == grip &&
+        std::abs(spans.back().end - start) < 1e-9) {
         spans.back().end = end;
         return;
     }
-    spans.push_back({start, end, target});
+    spans.push_back({start, end, target, grip});
 }
 
 std::vector<double> switch_times(const std::vector<HandSpan>& spans) {
     std::vector<double> out;
     for (size_t i = 0; i < spans.size(); ++i) {
-        // A change of target between touching spans is a switch too (the target jumps).
-        if (i == 0 || std::abs(spans[i - 1].end - spans[i].start) > 1e-9 || spans[i - 1].target != spans[i].target)
+        // A change of target or grip between touching spans is a switch too (the target jumps).
+        if (i == 0 || std::abs(spans[i - 1].end - spans[i].start) > 1e-9 || spans[i - 1].target != spans[i].target ||
+            spans[i - 1].grip != spans[i].grip)
             out.push_back(spans[i].start);
         if (i + 1 == spans.size() || std::abs(spans[i + 1].start - spans[i].end) > 1e-9) out.push_back(spans[i].end);
     }

@@ -6,6 +6,8 @@
 // behaviour, which pops).
 #pragma once
 
+#include "duet/danceplan.h"
+
 #include <string>
 #include <vector>
 
@@ -16,6 +18,7 @@ struct HandSpan {
     double start = 0;
     double end = 0;
     std::string target = "Opposite";
+    Grip grip = Grip::Palm;  // how a joined pair holds (duet/danceplan.h)
 };
 
 // 3x^2 - 2x^3 on [0, 1], clamped outside.
@@ -28,7 +31,7 @@ double ik_weight(const std::vector<HandSpan>& spans, double t, double blend);
 const HandSpan* span_at(const std::vector<HandSpan>& spans, double t, double blend);
 
 // Appends [start, end) toward target, merging with the last span when they touch and agree.
-void add_span(std::vector<HandSpan>& spans, double start, double end, const std::string& target);
+void add_span(std::vector<HandSpan>& spans, double start, double end, const std::string& target, Grip grip = Grip::Palm);
 
 // The times at which the IK of these spans switches on or off.
 std::vector<double> switch_times(const std::vector<HandSpan>& spans);

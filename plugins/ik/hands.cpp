@@ -2,6 +2,7 @@
 #include "hands.h"
 
 #include "arm.h"
+#include "swivel_limits.h"
 
 #include "duet/beat_clock.h"
 #include "duet/error.h"
@@ -9,13 +10,50 @@
 #include "duet/two_bone.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <numbers>
 
 namespace duet::ik {
 
 namespace {
 
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180;
+const glm::dvec3 kUp{0, 1, 0};
+constexpr double kHalfPalm = 1.0;               // cm: the palm's surface is this far off the hand's axis
+constexpr double kElbowMax = 150 * kDeg;        // the most an elbow flexes
+constexpr double kElbowAboveLine = 0.25;        // sin of how far the elbow may rise above the shoulder-wrist line
+constexpr double kElbowInward = 0.5;            // sin of how far it may point into the chest
+constexpr double kBackDepth = 10;
+constexpr double kSwivelPull = 0.3;             // how strongly the swivel leans toward "elbow down" (share of the upper arm)               // cm from the chest joint to the back's surface
+
 Side other(Side s) { return s == Side::Left ? Side::Right : Side::Left; }
+
+glm::dvec3 horizontal(glm::dvec3 v) {
+    v.y = 0;
+    return v;
+}
+glm::dvec3 unit_or(const glm::dvec3& v, const glm::dvec3& fallback) {
+    double len = glm::length(v);
+    return len > 1e-9 ? v / len : fallback;
+}
+// v without its component along the unit vector `axis`.
+glm::dvec3 off_axis(const glm::dvec3& v, const glm::dvec3& axis) { return v - glm::dot(v, axis) * axis; }
+
+// The rotation taking the orthonormal pair (a0, b0) onto the orthonormal pair (a1, b1).
+glm::dquat frame_rotation(const glm::dvec3& a0, const glm::dvec3& b0, const glm::dvec3& a1, const glm::dvec3& b1) {
+    glm::dmat3 m0(a0, b0, glm::cross(a0, b0)), m1(a1, b1, glm::cross(a1, b1));
+    return glm::normalize(glm::quat_cast(m1 * glm::transpose(m0)));
+}
+
+// Joint positions with every rotation at identity (the BVH rest pose).
+std::vector<glm::dvec3> rest_positions(const Skeleton& s) {
+    std::vector<glm::dvec3> p(s.joints.size());
+    for (size_t j = 0; j < s.joints.size(); ++j)
+        p[j] = (s.joints[j].parent >= 0 ? p[size_t(s.joints[j].parent)] : glm::dvec3(0.0)) + s.joints[j].offset;
+    return p;
+}
 
 // The thigh joint of a side (the hip a hand can rest on).
 int find_hip(const Skeleton& s, Side side) { return find_joint(s, side == Side::Left ? JointRole::LeftThigh : JointRole::RightThigh); }
@@ -23,21 +61,30 @@ int find_hip(const Skeleton& s, Side side) { return find_joint(s, side == Side::
 void add_steps(std::vector<HandSpan> (&hand)[2], const PlanStep* step, double t0, double t1) {
     if (!step || !step->ik.on()) return;
     IKHand h = step->ik.hand;
-    if (h == IKHand::Both || h == IKHand::Left) add_span(hand[0], t0, t1, step->ik.target);
-    if (h == IKHand::Both || h == IKHand::Right) add_span(hand[1], t0, t1, step->ik.target);
+    if (h == IKHand::Both || h == IKHand::Left) add_span(hand[0], t0, t1, step->ik.target, step->ik.grip);
+    if (h == IKHand::Both || h == IKHand::Right) add_span(hand[1], t0, t1, step->ik.target, step->ik.grip);
 }
 
-// Where a hand's target is on the other dancer, for the target's name.
+// Where a hand's target is on the other dancer, for the target's name and the grip.
 struct Target {
     bool opposite = false;  // the other dancer's facing wrist (possibly a joined pair)
+    bool back = false;      // the closed hold's hand on the partner's back
     int joint = -1;         // the other dancer's joint otherwise
+    Grip grip = Grip::Palm;
 };
 
-Target resolve(const std::string& name, const Skeleton& other_skel, Side hand, const std::string& other_who) {
+Target resolve(const std::string& name, Grip grip, const Skeleton& other_skel, Side hand, bool leader,
+               const std::string& other_who) {
     Target t;
+    t.grip = grip;
     Side facing = other(hand);
     if (name.empty() || name == "Opposite") {
-        t.opposite = true;
+        // The closed hold: only his left and her right stay joined.
+        if (grip == Grip::Closed && leader && hand == Side::Right) t.back = true, t.joint = find_joint(other_skel, JointRole::Chest);
+        else if (grip == Grip::Closed && !leader && hand == Side::Left) t.joint = find_arm(other_skel, Side::Right, other_who).shoulder;
+        else t.opposite = true;
+        if (t.back && t.joint < 0) t.joint = find_joint(other_skel, JointRole::Spine);
+        if (t.back && t.joint < 0) throw Error("ik.hands: the closed hold needs a chest or spine joint in the " + other_who + "'s skeleton");
         return t;
     }
     if (name == "Wrist" || name == "Hand") t.joint = find_arm(other_skel, facing, other_who).wrist;
@@ -54,78 +101,309 @@ Target resolve(const std::string& name, const Skeleton& other_skel, Side hand, c
     return t;
 }
 
+// One arm of one skeleton: its joints, bone directions, elbow hinge and hand.
+struct ArmModel {
+    ArmJoints arm;
+    glm::dvec3 upper_axis{1, 0, 0};  // shoulder -> elbow, in the shoulder's frame
+    glm::dvec3 fore_axis{1, 0, 0};   // elbow -> wrist, in the elbow's frame
+    glm::dvec3 hinge{0.0};           // in the shoulder's frame, across upper_axis; +rotation = flexion; 0 = none found
+    HandModel hand;
+    int neck = -1, hips = 0;         // for the torso frame
+};
+
+// The axis the animation's elbow bends about: the mean of upper x forearm over the frames where
+// it is bent by more than 20 degrees. A motion that never bends gets the rest pose's guess: the
+// forearm flexes forward.
+glm::dvec3 animated_hinge(const Motion& m, const ArmModel& a) {
+    glm::dvec3 sum(0.0);
+    for (int f = 0; f < m.frames(); f += 3) {
+        glm::dvec3 fore = m.rotation(f, a.arm.elbow) * a.fore_axis;
+        glm::dvec3 c = glm::cross(a.upper_axis, fore);
+        double len = glm::length(c);
+        if (len > std::sin(20 * kDeg)) sum += c / len;
+    }
+    if (glm::length(sum) < 1e-6) {
+        const Skeleton& s = m.skeleton;
+        std::vector<glm::dvec3> rest = rest_positions(s);
+        int l = find_joint(s, JointRole::LeftShoulder), r = find_joint(s, JointRole::RightShoulder);
+        glm::dvec3 right = l >= 0 && r >= 0 ? horizontal(rest[size_t(r)] - rest[size_t(l)]) : glm::dvec3(0, 0, 1);
+        sum = glm::cross(a.upper_axis, glm::cross(kUp, unit_or(right, {0, 0, 1})));
+    }
+    return unit_or(off_axis(sum, a.upper_axis), glm::dvec3(0.0));
+}
+
+ArmModel arm_model(const Motion& m, Side side, const std::string& who) {
+    const Skeleton& s = m.skeleton;
+    ArmModel a;
+    a.arm = find_arm(s, side, who);
+    a.upper_axis = unit_or(s.joints[a.arm.elbow].offset, {1, 0, 0});
+    a.fore_axis = unit_or(s.joints[a.arm.wrist].offset, a.upper_axis);
+    a.hinge = animated_hinge(m, a);
+    a.hand = hand_model(s, a.arm);
+    a.neck = find_joint(s, JointRole::Neck);
+    if (a.neck < 0) a.neck = s.joints[a.arm.shoulder].parent;
+    a.hips = std::max(0, find_joint(s, JointRole::Hips));
+    return a;
+}
+
+// The torso frame for the limits: up (hips -> neck) and inward (shoulder -> the body's axis).
+struct Torso {
+    glm::dvec3 up{0, 1, 0}, inward{1, 0, 0};
+};
+Torso torso_of(const ArmModel& a, const WorldPose& w) {
+    Torso t;
+    const auto& p = w.positions;
+    t.up = unit_or(p[size_t(a.neck)] - p[size_t(a.hips)], kUp);
+    if (a.neck == a.arm.shoulder) t.up = kUp;
+    glm::dvec3 axis_point = p[size_t(a.hips)] + glm::dot(p[a.arm.shoulder] - p[size_t(a.hips)], t.up) * t.up;
+    t.inward = unit_or(off_axis(axis_point - p[a.arm.shoulder], t.up), glm::cross(t.up, glm::dvec3(1, 0, 0)));
+    return t;
+}
+
 struct Hand {
     Motion* motion = nullptr;
     const WorldPose* pose = nullptr;
-    ArmJoints arm;
+    ArmModel model;
+    bool has_model = false;
+    bool leader = false;
     const std::vector<HandSpan>* spans = nullptr;
     double weight = 0;
     Target target;
-    glm::dvec3 aim{0.0};  // where this frame's solve goes
+    const HandSpan* resolved = nullptr;  // the span `target` was resolved for
     bool active = false;
+    int frame = -1;                  // the frame being solved
+    int last_solved = -10;           // the last frame this arm was solved on ...
+    glm::dvec3 last_elbow_dir{0.0};  // ... and where its elbow went (unit, from the shoulder)
 };
 
-// The full IK solution of one arm toward `target`, as local rotations of shoulder and elbow.
+// A wanted hand orientation (world): the hand's axis, its palm normal, and where along the hand
+// the contact is (a share of its length).
+struct HandGoal {
+    glm::dvec3 axis{1, 0, 0}, normal{0, -1, 0};
+    double along = 0.5;
+    glm::dvec3 palm_offset(const HandModel& h) const { return along * h.length * axis + kHalfPalm * normal; }
+};
+
+HandGoal goal_of(glm::dvec3 axis, const glm::dvec3& normal, double along) {
+    HandGoal g;
+    g.normal = normal;
+    g.axis = unit_or(off_axis(axis, normal), glm::cross(normal, glm::dvec3(1, 0, 0)));
+    g.along = along;
+    return g;
+}
+
+// The full IK solution of one arm, as local rotations of shoulder, elbow and (with a goal) hand.
 struct ArmIK {
-    glm::dquat shoulder{1, 0, 0, 0}, elbow{1, 0, 0, 0};
+    glm::dquat shoulder{1, 0, 0, 0}, elbow{1, 0, 0, 0}, hand{1, 0, 0, 0};
+    bool has_hand = false;
     glm::dvec3 wrist{0.0};  // where the wrist ends (the target when reached)
     bool reached = false;
 };
 
-ArmIK solve_hand(const Hand& h, const glm::dvec3& target, const HandsOptions& o) {
+// The swivel range from the torso: the elbow's direction off the shoulder-wrist line,
+// w = cos psi u + sin psi v, may rise above the line or point into the chest only a little.
+SwivelConstraints torso_swivel_limits(const SwivelCircle& c, const Torso& t) {
+    SwivelConstraints k;
+    Trig below{-glm::dot(c.u, t.up), -glm::dot(c.v, t.up), kElbowAboveLine};
+    Trig outside{-glm::dot(c.u, t.inward), -glm::dot(c.v, t.inward), kElbowInward};
+    k.items[0] = {below, outside, false};
+    k.count = 1;
+    return k;
+}
+
+const ArmLimits& elbow_limits() {
+    static const ArmLimits lim = [] {
+        ArmLimits l;
+        l.elbow_max = kElbowMax;
+        return l;
+    }();
+    return lim;
+}
+
+// Shoulder and elbow from the solved arm, the elbow turning about its own hinge only: the upper
+// arm's twist is the one that lines the hinge up with the solution's.
+void hinge_rotations(const ArmModel& m, const ArmPose& a, const glm::dquat& parent_world, ArmIK& r, glm::dquat* shoulder_world) {
+    *shoulder_world = frame_rotation(m.upper_axis, m.hinge, a.upper[0], a.upper[2]);
+    glm::dvec3 fore = glm::inverse(*shoulder_world) * a.forearm[0];
+    glm::dvec3 rest = unit_or(off_axis(m.fore_axis, m.hinge), m.upper_axis);
+    double angle = std::atan2(glm::dot(glm::cross(rest, fore), m.hinge), glm::dot(rest, fore));
+    r.shoulder = glm::normalize(glm::inverse(parent_world) * *shoulder_world);
+    r.elbow = glm::angleAxis(angle, m.hinge);
+}
+
+// The animation's shoulder and elbow turned by shortest arcs onto the solution (keeps the
+// animation's twist; the thesis' way, used without limits).
+void shortest_arc_rotations(const ArmModel& m, const WorldPose& w, const ArmPose& a, const glm::dquat& parent_world,
+                            ArmIK& r, glm::dquat* shoulder_world) {
+    const auto& p = w.positions;
+    glm::dvec3 s = p[m.arm.shoulder], e = p[m.arm.elbow], wr = p[m.arm.wrist];
+    glm::dquat ds = aim_rotation(e - s, a.elbow - s);
+    *shoulder_world = glm::normalize(ds * w.orientations[m.arm.shoulder]);
+    glm::dquat de = aim_rotation(ds * (wr - e), a.wrist - a.elbow);
+    glm::dquat elbow_world = glm::normalize(de * ds * w.orientations[m.arm.elbow]);
+    r.shoulder = glm::normalize(glm::inverse(parent_world) * *shoulder_world);
+    r.elbow = glm::normalize(glm::inverse(*shoulder_world) * elbow_world);
+}
+
+// The hand turned to `goal`: its twist about the forearm goes into the elbow (the forearm
+// turns, as a real one does), the rest into the hand.
+void hand_rotation(const ArmModel& m, const HandGoal& goal, const glm::dquat& shoulder_world, ArmIK& r) {
+    glm::dquat hand_world = frame_rotation(m.hand.axis, m.hand.palm_normal, goal.axis, goal.normal);
+    glm::dquat local = glm::normalize(glm::inverse(shoulder_world * r.elbow) * hand_world);
+    glm::dvec3 along = glm::dot(glm::dvec3(local.x, local.y, local.z), m.fore_axis) * m.fore_axis;
+    glm::dquat twist(local.w, along.x, along.y, along.z);
+    double len = glm::length(twist);
+    twist = len > 1e-9 ? twist / len : glm::dquat(1, 0, 0, 0);
+    // At most a quarter turn in the forearm (the rest is the hand's): a half-turned elbow
+    // would be slerped either way round by the blend, swinging the forearm.
+    if (twist.w < 0) twist = -twist;
+    double angle = 2 * std::acos(std::clamp(twist.w, -1.0, 1.0));
+    if (angle > kPi / 2) twist = glm::angleAxis(kPi / 2, m.fore_axis * (glm::dot(glm::dvec3(twist.x, twist.y, twist.z), m.fore_axis) < 0 ? -1.0 : 1.0));
+    r.elbow = glm::normalize(r.elbow * twist);
+    r.hand = glm::normalize(glm::inverse(twist) * local);
+    r.has_hand = true;
+}
+
+// The animated elbow's swivel, leaning toward the previous frame's elbow (or "elbow down",
+// psi = 0, on a hand's first frame) as the animated elbow nears the shoulder-target line, where
+// its angle is ill-defined: an elbow passing by the line would otherwise flip the arm to the
+// other side from one frame to the next.
+double steady_swivel(const SwivelCircle& c, const glm::dvec3& shoulder, const glm::dvec3& elbow, double upper,
+                     const glm::dvec3* previous_dir) {
+    glm::dvec3 q = elbow - shoulder, pull = previous_dir ? *previous_dir : -c.u;
+    pull = kSwivelPull * upper * pull;
+    if (!previous_dir) pull = -pull;  // toward +u: the reference axis, down
+    double x = glm::dot(q + pull, c.u), y = glm::dot(q + pull, c.v);
+    return std::atan2(y, x);
+}
+
+ArmIK solve_hand(Hand& h, const glm::dvec3& target, const HandGoal* goal, const HandsOptions& o) {
     const WorldPose& w = *h.pose;
+    const ArmModel& m = h.model;
     const Skeleton& sk = h.motion->skeleton;
-    glm::dvec3 s = w.positions[h.arm.shoulder], e = w.positions[h.arm.elbow], wr = w.positions[h.arm.wrist];
+    glm::dvec3 s = w.positions[m.arm.shoulder], e = w.positions[m.arm.elbow], wr = w.positions[m.arm.wrist];
+    Torso torso = torso_of(m, w);
     ArmProblem p;
     p.shoulder = s;
     p.target = target;
     p.upper = glm::length(e - s);
     p.lower = glm::length(wr - e);
-    p.swivel = o.swivel;
-    if (o.swivel_from_elbow) {
-        p.swivel_from = SwivelFrom::Elbow;
-        p.swivel_point = e;
+    p.ref_axis = -torso.up;
+    p.ref_fallback = torso.inward;
+    if (o.limits) p.limits = &elbow_limits();
+    double psi = o.swivel;
+    SwivelCircle c = swivel_circle(p);
+    bool continuing = h.last_solved == h.frame - 1;
+    if (o.swivel_from_elbow) psi = steady_swivel(c, s, e, p.upper, continuing ? &h.last_elbow_dir : nullptr);
+    if (o.limits) {
+        // Outside the range: the feasible swivel nearest the previous frame's, not the wanted
+        // one, so the elbow does not jump between the range's two ends as the wanted one
+        // crosses the far side.
+        SwivelConstraints k = torso_swivel_limits(c, torso);
+        bool feasible = true;
+        double previous = continuing ? swivel_of(c, s, s + h.last_elbow_dir, psi) : psi;
+        if (continuing && k.margin(psi) < 0) psi = previous;
+        psi = nearest_feasible(k, psi, &feasible);
     }
+    p.swivel = psi;
     ArmPose a = solve_arm(p);
-    // Shortest arcs from the animated bones to the solved ones keep the animation's twist.
-    glm::dquat ds = aim_rotation(e - s, a.elbow - s);
-    glm::dquat shoulder_world = glm::normalize(ds * w.orientations[h.arm.shoulder]);
-    glm::dquat de = aim_rotation(ds * (wr - e), a.wrist - a.elbow);
-    glm::dquat elbow_world = glm::normalize(de * ds * w.orientations[h.arm.elbow]);
-    int parent = sk.joints[h.arm.shoulder].parent;
+    int parent = sk.joints[m.arm.shoulder].parent;
     glm::dquat parent_world = parent >= 0 ? w.orientations[parent] : glm::dquat(1, 0, 0, 0);
     ArmIK r;
-    r.shoulder = glm::normalize(glm::inverse(parent_world) * shoulder_world);
-    r.elbow = glm::normalize(glm::inverse(shoulder_world) * elbow_world);
+    glm::dquat shoulder_world;
+    if (o.limits && glm::length(m.hinge) > 0.5) hinge_rotations(m, a, parent_world, r, &shoulder_world);
+    else shortest_arc_rotations(m, w, a, parent_world, r, &shoulder_world);
+    if (goal) hand_rotation(m, *goal, shoulder_world, r);
+    h.last_solved = h.frame;
+    h.last_elbow_dir = unit_or(a.elbow - s, -torso.up);
     r.wrist = a.wrist;
     r.reached = a.reached;
     return r;
 }
 
-// The point nearest `wanted` that both arms reach, by alternating projections onto the two
-// balls of reach (convex: the iteration converges into their intersection when there is one).
-glm::dvec3 reachable_contact(const Hand& a, const Hand& b, glm::dvec3 wanted) {
-    auto ball = [](const Hand& h, glm::dvec3* centre) {
-        const auto& p = h.pose->positions;
-        *centre = p[h.arm.shoulder];
-        double l1 = glm::length(p[h.arm.elbow] - p[h.arm.shoulder]), l2 = glm::length(p[h.arm.wrist] - p[h.arm.elbow]);
-        return 0.9999 * (l1 + l2);
-    };
-    glm::dvec3 ca, cb;
-    double ra = ball(a, &ca), rb = ball(b, &cb);
-    auto project = [](glm::dvec3 x, const glm::dvec3& c, double r) {
-        glm::dvec3 d = x - c;
+// Where an arm's wrist can go: the shell between the folded reach (the elbow at its limit) and
+// the comfortable one, around the shoulder (shifted by the palm offset for a contact point).
+struct Shell {
+    glm::dvec3 centre{0.0};
+    double inner = 0, outer = 0;
+    bool holds(const glm::dvec3& x) const {
+        double d = glm::length(x - centre);
+        return d <= outer && d >= inner;
+    }
+    glm::dvec3 project(const glm::dvec3& x) const {
+        glm::dvec3 d = x - centre;
         double len = glm::length(d);
-        return len > r ? c + d * (r / len) : x;
-    };
+        if (len > outer) return centre + d * (outer / len);
+        if (len < inner && len > 1e-9) return centre + d * (inner / len);
+        return x;
+    }
+};
+
+// The point nearest `wanted` in both shells, by alternating projections (their outer balls are
+// convex, so the iteration converges into the intersection when there is one; the inner
+// holes only ever push a too-close contact outward).
+glm::dvec3 reachable_point(glm::dvec3 wanted, const Shell& a, const Shell& b) {
     for (int k = 0; k < 50; ++k) {
-        if (glm::length(wanted - ca) <= ra && glm::length(wanted - cb) <= rb) break;
-        wanted = project(project(wanted, ca, ra), cb, rb);
+        if (a.holds(wanted) && b.holds(wanted)) break;
+        wanted = b.project(a.project(wanted));
     }
     return wanted;
 }
 
-// Slerps frame f's shoulder and elbow toward the IK solution by `weight`.
+// How far a contact may be from the shoulder: 98.5 % of the arm's length keeps the elbow bent
+// about 20 degrees, so a pair that can share the distance does, and an arm locks straight only
+// when the other cannot give more.
+double comfortable_reach(const Hand& h) {
+    const auto& p = h.pose->positions;
+    const ArmJoints& a = h.model.arm;
+    return 0.985 * (glm::length(p[a.elbow] - p[a.shoulder]) + glm::length(p[a.wrist] - p[a.elbow]));
+}
+// The closest a wrist comes to its shoulder with the elbow at its limit (plus 2 %).
+double folded_reach(const Hand& h) {
+    const auto& p = h.pose->positions;
+    const ArmJoints& a = h.model.arm;
+    double l1 = glm::length(p[a.elbow] - p[a.shoulder]), l2 = glm::length(p[a.wrist] - p[a.elbow]);
+    return 1.02 * std::sqrt(std::max(0.0, l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(kElbowMax)));
+}
+const glm::dvec3& shoulder_of(const Hand& h) { return h.pose->positions[h.model.arm.shoulder]; }
+
+// The two hand goals of a joined pair meeting at `contact` ([0] the leader's hand, [1] the
+// partner's), by grip. Palm and cup: fingers toward the other (level), his palm up, hers down.
+// Closed: fingers up, palms toward each other.
+void joined_goals(Grip grip, const glm::dvec3& contact, const glm::dvec3& s_leader, const glm::dvec3& s_partner, HandGoal goal[2]) {
+    glm::dvec3 across = unit_or(horizontal(s_partner - s_leader), {1, 0, 0});
+    if (grip == Grip::Closed) {
+        goal[0] = goal_of(kUp, across, 0.5);
+        goal[1] = goal_of(kUp, -across, 0.5);
+        return;
+    }
+    glm::dvec3 a_leader = unit_or(horizontal(contact - s_leader), across);
+    glm::dvec3 a_partner = unit_or(horizontal(contact - s_partner), -across);
+    goal[0] = goal_of(a_leader, kUp, grip == Grip::Cup ? 0.8 : 0.5);
+    goal[1] = goal_of(a_partner, -kUp, grip == Grip::Cup ? 0.7 : 0.5);
+}
+
+// A hand's goal on a point of the other body: palm down onto a point above the chest, toward it
+// otherwise; on the back, palm toward the partner's front.
+HandGoal point_goal(const Hand& h, const glm::dvec3& point, const glm::dvec3* back_normal) {
+    glm::dvec3 s = shoulder_of(h), reach_dir = unit_or(horizontal(point - s), {1, 0, 0});
+    if (back_normal) return goal_of(point - s, *back_normal, 0.5);
+    if (point.y >= s.y - 15) return goal_of(reach_dir, -kUp, 0.5);
+    return goal_of(-kUp, reach_dir, 0.5);
+}
+
+// The closed hold's joined hands: at shoulder height, out to the side of his left shoulder by
+// a third of his arm's length.
+glm::dvec3 closed_contact(const Hand& hl, const Hand& hp) {
+    glm::dvec3 sl = shoulder_of(hl), sp = shoulder_of(hp);
+    glm::dvec3 across = unit_or(horizontal(sp - sl), {1, 0, 0});
+    glm::dvec3 side = unit_or(off_axis(horizontal(sl - hl.pose->positions[size_t(hl.model.neck)]), across), glm::dvec3(0.0));
+    glm::dvec3 c = 0.5 * (sl + sp) + side * (comfortable_reach(hl) / 3);
+    c.y = 0.5 * (sl.y + sp.y);
+    return c;
+}
+
+// Slerps frame f's shoulder, elbow (and hand) toward the IK solution by `weight`.
 void blend_into(Hand& h, int f, const ArmIK& ik, double weight, HandsReport& report) {
     ++report.solved_arms;
     report.short_of_target += !ik.reached;
@@ -134,8 +412,35 @@ void blend_into(Hand& h, int f, const ArmIK& ik, double weight, HandsReport& rep
         if (glm::dot(q, target) < 0) target = -target;  // the same hemisphere: slerp the short way
         q = weight >= 1 ? target : glm::normalize(glm::slerp(q, target, weight));
     };
-    blend(h.arm.shoulder, ik.shoulder);
-    blend(h.arm.elbow, ik.elbow);
+    blend(h.model.arm.shoulder, ik.shoulder);
+    blend(h.model.arm.elbow, ik.elbow);
+    if (ik.has_hand) blend(h.model.arm.wrist, ik.hand);
+}
+
+// A joined pair at full weight, kept for the report's contact figures.
+struct HeldPair {
+    int leader_hand, partner_hand;  // indices into hands[]
+    double along[2];                // the contact's place along each hand
+};
+
+// The report's elbow figures for one arm in frame f, from its local rotations.
+void measure_elbow(const ArmModel& m, const Motion& motion, int f, HandsReport& r) {
+    glm::dvec3 fore = motion.rotation(f, m.arm.elbow) * m.fore_axis;
+    ++r.elbow_frames;
+    double bend = std::acos(std::clamp(glm::dot(fore, m.upper_axis), -1.0, 1.0));
+    r.elbow_straight += bend < 10 * kDeg;
+    if (glm::length(m.hinge) < 0.5) return;
+    glm::dvec3 rest = unit_or(off_axis(m.fore_axis, m.hinge), m.upper_axis);
+    double about = std::atan2(glm::dot(glm::cross(rest, fore), m.hinge), glm::dot(rest, fore));
+    r.elbow_backwards += about < -5 * kDeg;
+    r.elbow_off_hinge += std::abs(glm::dot(fore, m.hinge)) > std::sin(45 * kDeg);
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0;
+    size_t k = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+    return v[k];
 }
 
 } // namespace
@@ -179,6 +484,42 @@ PlanKeys closed_keys(double duration) {
     return k;
 }
 
+glm::dvec3 HandModel::palm(double along) const { return along * length * axis + kHalfPalm * palm_normal; }
+
+HandModel hand_model(const Skeleton& s, const ArmJoints& arm) {
+    HandModel h;
+    auto is_thumb = [&](int j) {
+        std::string n = s.joints[size_t(j)].name;
+        for (char& c : n) c = char(std::tolower(static_cast<unsigned char>(c)));
+        return n.find("thumb") != std::string::npos;
+    };
+    auto first_child = [&](int j) {
+        int found = -1;
+        for (size_t k = size_t(j) + 1; k < s.joints.size(); ++k)
+            if (s.joints[k].parent == j && (found < 0 || (is_thumb(found) && !is_thumb(int(k))))) found = int(k);
+        return found;
+    };
+    // Along the fingers' chain to its End Site.
+    int j = arm.wrist, child = first_child(j);
+    double forearm = glm::length(s.joints[size_t(arm.wrist)].offset);
+    if (child >= 0) h.axis = glm::normalize(s.joints[size_t(child)].offset);
+    else if (s.joints[size_t(j)].has_end_site) h.axis = glm::normalize(s.joints[size_t(j)].end_site);
+    else h.axis = unit_or(s.joints[size_t(arm.wrist)].offset, {1, 0, 0});
+    while (child >= 0) {
+        h.length += glm::length(s.joints[size_t(child)].offset);
+        j = child;
+        child = first_child(j);
+    }
+    if (s.joints[size_t(j)].has_end_site) h.length += glm::length(s.joints[size_t(j)].end_site);
+    if (!(h.length > 0)) h.length = 0.4 * forearm;
+    // The palm faces down at rest for arms held out, toward the body for arms that hang.
+    std::vector<glm::dvec3> rest = rest_positions(s);
+    int hips = std::max(0, find_joint(s, JointRole::Hips));
+    glm::dvec3 inward = unit_or(horizontal(rest[size_t(hips)] - rest[size_t(arm.wrist)]), glm::dvec3(0.0));
+    h.palm_normal = unit_or(off_axis(glm::dvec3(0, -1, 0) + inward, h.axis), unit_or(off_axis({0, 0, 1}, h.axis), {0, 1, 0}));
+    return h;
+}
+
 HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, const HandsOptions& o) {
     if (!(leader.frame_time > 0) || std::abs(leader.frame_time - partner.frame_time) > 1e-9)
         throw Error("ik.hands: the leader and the partner need the same frame time (got " +
@@ -193,74 +534,138 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
     Motion* motions[2] = {&leader, &partner};
     const DancerKeys* dk[2] = {&keys.leader, &keys.partner};
     const char* who[2] = {"leader", "partner"};
-    for (int d = 0; d < 2; ++d)
-        for (int s = 0; s < 2; ++s) {
-            Hand& h = hands[2 * d + s];
-            h.motion = motions[d];
-            h.spans = &dk[d]->hand[s];
-            if (!h.spans->empty()) h.arm = find_arm(motions[d]->skeleton, Side(s), who[d]);
-        }
     // The hand each one faces: leader left (0) <-> partner right (3), leader right (1) <-> partner left (2).
     const int facing[4] = {3, 2, 1, 0};
-    for (Hand& h : hands)  // both ends of a possible joined pair need their arm joints
-        if (!h.spans->empty()) {
-            Hand& f = hands[facing[&h - hands]];
-            if (f.arm.wrist < 0) f.arm = find_arm(f.motion->skeleton, Side(int(&f - hands) % 2), who[(&f - hands) / 2]);
+    for (int i = 0; i < 4; ++i) {
+        Hand& h = hands[i];
+        h.motion = motions[i / 2];
+        h.leader = i < 2;
+        h.spans = &dk[i / 2]->hand[i % 2];
+    }
+    for (int i = 0; i < 4; ++i) {
+        // An arm under IK and both ends of a possible joined pair need their arm joints (an error
+        // names what is missing); the others are only measured when they have an arm.
+        bool needed = !hands[i].spans->empty() || !hands[facing[i]].spans->empty();
+        try {
+            hands[i].model = arm_model(*hands[i].motion, Side(i % 2), who[i / 2]);
+            hands[i].has_model = true;
+        } catch (const Error&) {
+            if (needed) throw;
         }
+    }
 
+    std::vector<double> held_wrists;
+    int palms_facing = 0, contact_ok = 0;
+    std::vector<HeldPair> held;
     for (int f = 0; f < report.frames; ++f) {
         double t = f * leader.frame_time;
         WorldPose pose[2] = {leader.world_pose(f), partner.world_pose(f)};  // both forward passes first
+        bool any_active = false;
         for (int i = 0; i < 4; ++i) {
             Hand& h = hands[i];
             h.pose = &pose[i / 2];
+            h.frame = f;
             h.active = false;
             const HandSpan* span = span_at(*h.spans, t, o.blend);
             h.weight = span ? ik_weight(*h.spans, t, o.blend) : 0.0;
             if (span) {
                 const Skeleton& other_skel = motions[1 - i / 2]->skeleton;
-                h.target = resolve(span->target, other_skel, Side(i % 2), who[1 - i / 2]);
+                if (span != h.resolved)  // names are looked up once per span
+                    h.target = resolve(span->target, span->grip, other_skel, Side(i % 2), h.leader, who[1 - i / 2]);
+                h.resolved = span;
                 h.active = h.weight > 0;
+                any_active |= h.active;
             }
         }
+        held.clear();
         bool done[4] = {false, false, false, false};
         for (int i = 0; i < 4; ++i) {
             Hand& h = hands[i];
             if (!h.active || done[i]) continue;
             Hand& g = hands[facing[i]];
             const WorldPose& other_pose = pose[1 - i / 2];
+            done[i] = true;
             if (!h.target.opposite) {
-                blend_into(h, f, solve_hand(h, other_pose.positions[h.target.joint], o), h.weight, report);
-                done[i] = true;
+                glm::dvec3 point = other_pose.positions[h.target.joint], back_normal;
+                if (h.target.back) {  // behind her chest, at shoulder-blade height
+                    back_normal = unit_or(horizontal(pose[i / 2].positions[h.model.neck] - point), {1, 0, 0});
+                    point -= kBackDepth * back_normal;
+                }
+                HandGoal goal = point_goal(h, point, h.target.back ? &back_normal : nullptr);
+                glm::dvec3 wrist = o.contact ? point - goal.palm_offset(h.model.hand) : point;
+                blend_into(h, f, solve_hand(h, wrist, o.contact ? &goal : nullptr, o), h.weight, report);
                 continue;
             }
-            glm::dvec3 mine = h.pose->positions[h.arm.wrist], theirs = other_pose.positions[g.arm.wrist];
+            glm::dvec3 mine = h.pose->positions[h.model.arm.wrist], theirs = other_pose.positions[g.model.arm.wrist];
             bool joined = !g.active || g.target.opposite;
-            if (!joined) {  // the facing hand is busy elsewhere: go to its wrist as animated
-                blend_into(h, f, solve_hand(h, theirs, o), h.weight, report);
-                done[i] = true;
+            if (!joined) {  // the facing hand is busy elsewhere: meet its wrist as animated
+                HandGoal goal = point_goal(h, theirs, nullptr);
+                glm::dvec3 wrist = o.contact ? theirs - goal.palm_offset(h.model.hand) : theirs;
+                blend_into(h, f, solve_hand(h, wrist, o.contact ? &goal : nullptr, o), h.weight, report);
                 continue;
             }
-            // A joined pair: both to the shared contact point, with the pair's weight.
+            // A joined pair: both palms to one contact point, with the pair's weight.
+            done[facing[i]] = true;
+            Hand& hl = h.leader ? h : g;
+            Hand& hp = h.leader ? g : h;
             double w = std::max(h.weight, g.active ? g.weight : 0.0);
-            glm::dvec3 contact = reachable_contact(h, g, 0.5 * (mine + theirs));
-            ArmIK ih = solve_hand(h, contact, o), ig = solve_hand(g, contact, o);
+            Grip grip = h.target.grip;
+            glm::dvec3 contact = 0.5 * (mine + theirs);
+            if (grip == Grip::Closed) contact = closed_contact(hl, hp);
+            HandGoal goal[2];
+            glm::dvec3 off[2] = {glm::dvec3(0.0), glm::dvec3(0.0)};
+            // Two rounds: the goals (fingers toward the other) depend a little on the contact.
+            for (int round = 0; round < 2; ++round) {
+                joined_goals(grip, contact, shoulder_of(hl), shoulder_of(hp), goal);
+                if (o.contact) off[0] = goal[0].palm_offset(hl.model.hand), off[1] = goal[1].palm_offset(hp.model.hand);
+                double inner_l = o.limits ? folded_reach(hl) : 0, inner_p = o.limits ? folded_reach(hp) : 0;
+                contact = reachable_point(contact, {shoulder_of(hl) + off[0], inner_l, comfortable_reach(hl)},
+                                          {shoulder_of(hp) + off[1], inner_p, comfortable_reach(hp)});
+            }
+            const HandGoal* gl = o.contact ? &goal[0] : nullptr;
+            const HandGoal* gp = o.contact ? &goal[1] : nullptr;
+            ArmIK il = solve_hand(hl, contact - off[0], gl, o), ip = solve_hand(hp, contact - off[1], gp, o);
             // No point within both reaches (shoulders too far apart): one falls short, the other
-            // joins it where it ended.
-            if (!ih.reached || !ig.reached) {
-                bool h_shorter = glm::length(ih.wrist - contact) >= glm::length(ig.wrist - contact);
-                if (h_shorter) ig = solve_hand(g, ih.wrist, o);
-                else ih = solve_hand(h, ig.wrist, o);
+            // meets its palm where it ended.
+            if (!il.reached || !ip.reached) {
+                double short_l = glm::length(il.wrist - (contact - off[0])), short_p = glm::length(ip.wrist - (contact - off[1]));
+                if (short_l >= short_p) ip = solve_hand(hp, il.wrist + off[0] - off[1], gp, o);
+                else il = solve_hand(hl, ip.wrist + off[1] - off[0], gl, o);
             }
-            blend_into(h, f, ih, w, report);
-            blend_into(g, f, ig, w, report);
-            done[i] = done[facing[i]] = true;
-            if (w >= 1) {
-                WorldPose a = motions[i / 2]->world_pose(f), b = motions[1 - i / 2]->world_pose(f);
-                double gap = glm::length(a.positions[h.arm.wrist] - b.positions[g.arm.wrist]);
-                report.worst_joined_gap = std::max(report.worst_joined_gap, gap);
-            }
+            blend_into(hl, f, il, w, report);
+            blend_into(hp, f, ip, w, report);
+            if (w >= 1) held.push_back({int(&hl - hands), int(&hp - hands), {goal[0].along, goal[1].along}});
         }
+        for (int i = 0; i < 4; ++i)
+            if (hands[i].has_model) measure_elbow(hands[i].model, *hands[i].motion, f, report);
+        if (!any_active || held.empty()) continue;
+        // The held figures, on the poses as they now are.
+        WorldPose a = leader.world_pose(f), b = partner.world_pose(f);
+        ++report.held_frames;
+        double closest = INFINITY;
+        for (int l : {0, 1})
+            for (int p : {2, 3})
+                if (hands[l].has_model && hands[p].has_model)
+                    closest = std::min(closest, glm::length(a.positions[hands[l].model.arm.wrist] - b.positions[hands[p].model.arm.wrist]));
+        held_wrists.push_back(closest);
+        for (const HeldPair& hp : held) {
+            const ArmModel& ml = hands[hp.leader_hand].model;
+            const ArmModel& mp = hands[hp.partner_hand].model;
+            glm::dquat ql = a.orientations[ml.arm.wrist], qp = b.orientations[mp.arm.wrist];
+            glm::dvec3 palm_l = a.positions[ml.arm.wrist] + ql * ml.hand.palm(hp.along[0]);
+            glm::dvec3 palm_p = b.positions[mp.arm.wrist] + qp * mp.hand.palm(hp.along[1]);
+            double gap = glm::length(palm_l - palm_p);
+            double facing_angle = std::acos(std::clamp(glm::dot(ql * ml.hand.palm_normal, qp * mp.hand.palm_normal), -1.0, 1.0));
+            ++report.held_pairs;
+            palms_facing += facing_angle >= 150 * kDeg;
+            contact_ok += gap <= 2.0;
+            report.worst_joined_gap = std::max(report.worst_joined_gap, gap);
+        }
+    }
+    report.held_wrist_median = median(std::move(held_wrists));
+    if (report.held_pairs > 0) {
+        report.palms_facing = double(palms_facing) / report.held_pairs;
+        report.contact_within_2cm = double(contact_ok) / report.held_pairs;
     }
     return report;
 }

@@ -6,13 +6,25 @@
 // 2. Each frame: forward kinematics of BOTH dancers first; then every hand's target from those
 //    poses: "Opposite" = the other dancer's facing wrist (leader left <-> partner right, leader
 //    right <-> partner left), any other name = that joint of the other dancer (the thesis' closed
-//    setup: shoulder and hip). Two hands that target each other are a joined pair: both go to the
-//    shared contact point, the midpoint of their wrists, with the pair's weight (the larger of
-//    the two), so neither chases the other's previous frame; if one falls short (out of reach),
-//    the other goes to where it ended.
-// 3. Each arm is solved with the analytic arm (arm.h; swivel from the animated elbow by default),
-//    turned into shoulder and elbow rotations by shortest arcs from the animated pose, and
-//    slerped with the animation by the blend weight. The hand keeps its local rotation.
+//    setup: shoulder and hip). Two hands that target each other are a joined pair: they meet at
+//    one contact point (the midpoint of their wrists), with the pair's weight (the larger of the
+//    two), so neither chases the other's previous frame; if one falls short (out of reach), the
+//    other meets it where it ended.
+// 3. Contact, not coincidence: a hand touches with its palm, not its wrist. Each skeleton's hand
+//    gets a palm offset (half the hand's length, from the hand joint's child chain / End Site, and
+//    half a palm's thickness off the palm) and a palm normal (the hand's rest "down", or "toward
+//    the body" for arms that hang at rest). The grip (duet/danceplan.h) sets the hand
+//    orientations: palm = the leader's palm up, the partner's down, fingers toward the other;
+//    cup = the same with the contact at the leader's fingers; closed = his left and her right
+//    joined upright at shoulder height, his right palm on her back at shoulder-blade height, her
+//    left on his right shoulder. Each wrist goes to the contact point minus its own palm offset.
+// 4. Each arm is solved with the analytic arm (arm.h; swivel from the animated elbow) under
+//    limits taken in a torso frame (up = hips -> neck, inward = shoulder -> chest): the elbow
+//    flexes at most 150 degrees and only about its hinge (the axis the animation's elbow bends
+//    about, per arm), so it never bends backwards or off its hinge plane; the elbow stays below
+//    the shoulder-wrist line and out of the chest (swivel intervals, swivel_limits.h). Forearm
+//    twist toward the hand's goal goes into the elbow (about the forearm's own axis), the rest into
+//    the hand. All three rotations are slerped with the animation by the blend weight.
 #pragma once
 
 #include "blend.h"
@@ -20,6 +32,8 @@
 #include "duet/danceplan.h"
 #include "duet/motion.h"
 #include "duet/song.h"
+
+#include <glm/glm.hpp>
 
 #include <string>
 #include <vector>
@@ -56,13 +70,37 @@ struct HandsOptions {
     double blend = 0.2;            // seconds; 0 switches at once
     bool swivel_from_elbow = true; // else the fixed `swivel` angle (the thesis)
     double swivel = 0.35;          // radians, elbow slightly out from straight down
+    bool limits = true;            // elbow hinge and flexion, swivel range (false: the thesis' free arm)
+    bool contact = true;           // palm contact and hand orientation (false: wrist on wrist, as the thesis)
 };
+
+// A hand of a skeleton as the contact model sees it.
+struct HandModel {
+    glm::dvec3 axis{1, 0, 0};       // wrist -> fingers, in the hand joint's frame
+    glm::dvec3 palm_normal{0, -1, 0};  // out of the palm, in the hand joint's frame
+    double length = 0;              // wrist to finger tip (cm)
+    glm::dvec3 palm(double along) const;  // the palm's surface point `along` of the length out
+};
+// From the skeleton: the hand joint's child chain (or End Site); a hand without either gets
+// 0.4 x the forearm's length along the forearm.
+HandModel hand_model(const Skeleton& s, const ArmJoints& arm);
 
 struct HandsReport {
     int frames = 0;
     int solved_arms = 0;           // arm solves done (frames x hands with a weight > 0)
     int short_of_target = 0;       // solves whose target was out of reach
-    double worst_joined_gap = 0;   // cm between joined wrists while the pair's weight is 1
+    double worst_joined_gap = 0;   // worst contact gap (cm) between joined palms while the pair's weight is 1
+    // Held = some joined pair at weight 1 in that frame.
+    int held_frames = 0;
+    double held_wrist_median = 0;  // closest leader-partner wrist pair while held, median (cm)
+    int held_pairs = 0;            // joined pairs x frames at weight 1
+    double palms_facing = 0;       // share of held pairs whose palm normals are >= 150 deg apart
+    double contact_within_2cm = 0; // share of held pairs whose palm contact points are <= 2 cm apart
+    // Elbows of all four arms over all frames, about each arm's hinge (hands.h, point 4).
+    int elbow_frames = 0;
+    int elbow_backwards = 0;       // bent the wrong way about the hinge (by more than 5 deg)
+    int elbow_off_hinge = 0;       // forearm more than 45 deg off the hinge plane
+    int elbow_straight = 0;        // interior angle > 170 deg
 };
 
 // Changes both motions in place. They must have the same frame time; frame f is at f * frame_time

@@ -246,11 +246,20 @@ int hands_lua(lua_State* L) {
         HandsReport r = join_hands(*leader, *partner, keys, opt);
         o.push("leader");  // the very objects passed in, changed in place
         o.push("partner");
-        lua_createtable(L, 0, 4);
+        lua_createtable(L, 0, 14);
         lua::set_field(L, "frames", r.frames);
         lua::set_field(L, "solved_arms", r.solved_arms);
         lua::set_field(L, "short_of_target", r.short_of_target);
         lua::set_field(L, "worst_joined_gap", r.worst_joined_gap);
+        lua::set_field(L, "held_frames", r.held_frames);
+        lua::set_field(L, "held_wrist_median", r.held_wrist_median);
+        lua::set_field(L, "held_pairs", r.held_pairs);
+        lua::set_field(L, "palms_facing", r.palms_facing);
+        lua::set_field(L, "contact_within_2cm", r.contact_within_2cm);
+        lua::set_field(L, "elbow_frames", r.elbow_frames);
+        lua::set_field(L, "elbow_backwards", r.elbow_backwards);
+        lua::set_field(L, "elbow_off_hinge", r.elbow_off_hinge);
+        lua::set_field(L, "elbow_straight", r.elbow_straight);
         return 3;
     });
 }

@@ -46,11 +46,21 @@ end
 -- (Synthesis is re-run from the saved plan with the default built-in steps; fast.)
 if flag ~= "--mocap" then
   local pipeline = require "duet.pipeline"
-  -- Joined hands: while a pair's IK is fully on, the wrists are within 1 cm.
+  -- Joined hands touch palm to palm: while a pair's IK is fully on, the palms' contact points
+  -- are within 2 cm and the wrists about the two palm offsets apart (not on one point).
   local l1, p1 = pipeline.synthesize(fl, fp, pipeline.database())
   local _, _, hands = ik.hands { leader = l1, partner = p1, plan = plan }
-  assert(hands.solved_arms > 0 and hands.worst_joined_gap <= 1,
-    ("joined wrists %.2f cm apart while IK is fully on"):format(hands.worst_joined_gap))
+  assert(hands.solved_arms > 0 and hands.held_pairs > 0, "no joined hands held")
+  assert(hands.worst_joined_gap <= 2 and hands.contact_within_2cm >= 0.99,
+    ("joined palms %.2f cm apart while IK is fully on (%.1f%% within 2 cm)"):format(hands.worst_joined_gap, 100 * hands.contact_within_2cm))
+  assert(hands.held_wrist_median >= 10 and hands.held_wrist_median <= 22,
+    ("held wrists %.1f cm apart (median), expected about the two palm offsets"):format(hands.held_wrist_median))
+  assert(hands.palms_facing >= 0.9, ("palms facing in %.1f%% of held pairs"):format(100 * hands.palms_facing))
+  assert(hands.elbow_backwards == 0, hands.elbow_backwards .. " elbow frames bent backwards")
+  assert(hands.elbow_off_hinge <= 0.01 * hands.elbow_frames, "elbows off their hinge plane")
+  -- (The goal is 0.5 %; the rest are couples whose shoulders are more than two arms apart,
+  -- which needs reach with the body or the footplans: issue 16, item 3.)
+  assert(hands.short_of_target <= 0.01 * hands.solved_arms, hands.short_of_target .. " arm solves short of their target")
   local l2, p2 = pipeline.synthesize(fl, fp, pipeline.database())
   ik.hands { leader = l2, partner = p2, plan = plan, blend = 0 }
   local popped = false

@@ -75,9 +75,11 @@ local gap_before = worst_gap(leader, partner)
 local l2, p2, report = ik.hands{leader = leader, partner = partner, plan = plan, blend = 0.2}
 assert(l2 == leader and p2 == partner, "ik.hands returns the motions it changed")
 local gap = worst_gap(leader, partner)
-print(string.format("joined hands: worst gap %.3f cm (before IK %.1f cm), report %.3f cm, %d of %d solves short",
+print(string.format("joined hands: wrists at most %.1f cm apart (before IK %.1f cm), palms %.3f cm, %d of %d solves short",
                     gap, gap_before, report.worst_joined_gap, report.short_of_target, report.solved_arms))
-assert(gap < 1.0, "hands more than 1 cm apart while IK is fully on: " .. gap)
+-- Palm to palm: the contact points meet, the wrists stay about two palm offsets apart.
+assert(report.worst_joined_gap <= 2.0, "joined palms more than 2 cm apart while IK is fully on: " .. report.worst_joined_gap)
+assert(gap < 30, "joined wrists further apart than two hands while IK is fully on: " .. gap)
 
 for _, m in ipairs{leader, partner} do
   local pop = ik.popping{motion = m, leader = leader, partner = partner, plan = plan, blend = 0.2}

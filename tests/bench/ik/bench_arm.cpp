@@ -1,15 +1,23 @@
-// Arm solves per second on one core (plugins/ik/arm.h), without and with joint limits.
-// Goal (issue): >= 3 million/s without limits, >= 0.3 million/s with.
+// Arm solves per second on one core (plugins/ik/arm.h), without and with joint limits (and a
+// hand goal), and ik.hands (plugins/ik/hands.h) on a 3-minute duet at 60 fps.
+// Goals (issue 16): >= 3 million/s without limits, >= 0.5 million/s with limits and hand
+// orientation; ik.hands for 3 minutes at 60 fps in <= 50 ms.
 #include <benchmark/benchmark.h>
 
 #include "arm.h"
+#include "hands.h"
 #include "swivel_limits.h"
+
+#include "duet/builtin_skeleton.h"
+#include "duet/joints.h"
 
 #include "duet/random.h"
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
+using namespace duet;
 using namespace duet::ik;
 
 namespace {
@@ -91,8 +99,50 @@ void BM_arm_with_limits_all_clamped(benchmark::State& state) {
     run(state, ps);
 }
 
+// Two built-in dancers 70 cm apart, face to face, arms lowered and elbows bent, swaying a little.
+Motion bench_dancer(bool partner, int frames) {
+    Motion m;
+    m.skeleton = builtin_skeleton();
+    m.frame_time = 1.0 / 60;
+    m.resize(frames);
+    int arm[2] = {find_joint(m.skeleton, JointRole::LeftShoulder), find_joint(m.skeleton, JointRole::RightShoulder)};
+    int elbow[2] = {find_joint(m.skeleton, JointRole::LeftElbow), find_joint(m.skeleton, JointRole::RightElbow)};
+    for (int f = 0; f < frames; ++f) {
+        double t = f * m.frame_time, sway = 0.2 * std::sin(2 * std::numbers::pi * 0.5 * t + partner);
+        m.root_positions[f] = glm::dvec3(0, 95, partner ? 70 : 0);
+        m.rotation(f, 0) = partner ? glm::angleAxis(std::numbers::pi, glm::dvec3(0, 1, 0)) : glm::dquat(1, 0, 0, 0);
+        for (int s = 0; s < 2; ++s) {
+            double sx = s == 0 ? 1 : -1;
+            m.rotation(f, arm[s]) = glm::angleAxis(-sx * (1.0 + sway), glm::dvec3(0, 0, 1));
+            m.rotation(f, elbow[s]) = glm::angleAxis(-sx * 1.0, glm::dvec3(0, 1, 0));
+        }
+    }
+    return m;
+}
+
+// All four hands joined all the time: the most work ik.hands can have.
+void BM_hands_3_minutes(benchmark::State& state) {
+    const int frames = 3 * 60 * 60;
+    static const Motion leader0 = bench_dancer(false, frames), partner0 = bench_dancer(true, frames);
+    PlanKeys keys;
+    for (DancerKeys* d : {&keys.leader, &keys.partner})
+        for (auto& hand : d->hand) add_span(hand, -1, frames / 60.0 + 1, "Opposite");
+    int solves = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        Motion l = leader0, p = partner0;
+        state.ResumeTiming();
+        HandsReport r = join_hands(l, p, keys, HandsOptions{});
+        solves += r.solved_arms;
+        benchmark::DoNotOptimize(r);
+    }
+    state.SetItemsProcessed(solves);
+    state.SetLabel("items = arm solves inside ik.hands");
+}
+
 } // namespace
 
+BENCHMARK(BM_hands_3_minutes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_arm_no_limits);
 BENCHMARK(BM_arm_with_limits);
 BENCHMARK(BM_arm_with_limits_all_clamped);

@@ -1,11 +1,14 @@
-// Joined hands on two synthetic dancers (plugins/ik/hands.h): contact, popping with and without
-// the blend window, frames outside IK untouched, errors.
+// Joined hands on two synthetic dancers (plugins/ik/hands.h): palm contact and grips, elbow
+// limits, the report's figures, popping with and without the blend window, frames outside IK
+// untouched, errors.
 #include <doctest/doctest.h>
 
 #include "hands.h"
 
 #include "duet/error.h"
 
+#include <algorithm>
+#include <utility>
 #include <cmath>
 #include <numbers>
 
@@ -22,13 +25,20 @@ Joint joint(const char* name, int parent, glm::dvec3 offset) {
     return j;
 }
 
+Joint hand(const char* name, int parent) {
+    Joint j = joint(name, parent, {0, -25, 0});
+    j.has_end_site = true;  // a 14 cm hand: the palm offset comes from it
+    j.end_site = {0, -14, 0};
+    return j;
+}
+
 // A torso with two arms (CMU names), facing +X, left = -Z; arms hang down at rest.
 Skeleton upper_body() {
     Skeleton s;
     s.joints = {joint("Hips", -1, {0, 0, 0}),          joint("Spine", 0, {0, 30, 0}),
                 joint("LeftArm", 1, {0, 20, -18}),     joint("LeftForeArm", 2, {0, -28, 0}),
-                joint("LeftHand", 3, {0, -25, 0}),     joint("RightArm", 1, {0, 20, 18}),
-                joint("RightForeArm", 5, {0, -28, 0}), joint("RightHand", 6, {0, -25, 0}),
+                hand("LeftHand", 3),                   joint("RightArm", 1, {0, 20, 18}),
+                joint("RightForeArm", 5, {0, -28, 0}), hand("RightHand", 6),
                 joint("LeftUpLeg", 0, {0, 10, -10})};
     return s;
 }
@@ -74,27 +84,212 @@ std::vector<double> all_switches(const PlanKeys& k) {
     return out;
 }
 
+
+// The palm's contact point of a hand (wrist joint 4 = left, 7 = right) `along` of its length out.
+glm::dvec3 palm_point(const Motion& m, const WorldPose& w, int wrist, double along = 0.5) {
+    HandModel h = hand_model(m.skeleton, find_arm(m.skeleton, wrist == 4 ? Side::Left : Side::Right, "dancer"));
+    return w.positions[wrist] + w.orientations[wrist] * h.palm(along);
+}
+glm::dvec3 palm_normal(const Motion& m, const WorldPose& w, int wrist) {
+    HandModel h = hand_model(m.skeleton, find_arm(m.skeleton, wrist == 4 ? Side::Left : Side::Right, "dancer"));
+    return w.orientations[wrist] * h.palm_normal;
+}
+double degrees(double radians) { return radians * 180 / std::numbers::pi; }
+double angle_between(glm::dvec3 a, glm::dvec3 b) {
+    return degrees(std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0)));
+}
+
+// Calls fn(f, leader pose, partner pose) on every frame where the partner's hands are fully on.
+template <class Fn>
+int for_held_frames(const Motion& l, const Motion& p, const PlanKeys& keys, double blend, Fn&& fn) {
+    int n = 0;
+    for (int f = 0; f < l.frames(); ++f) {
+        if (ik_weight(keys.partner.hand[0], f * l.frame_time, blend) < 1) continue;
+        fn(f, l.world_pose(f), p.world_pose(f));
+        ++n;
+    }
+    return n;
+}
+
 } // namespace
 
-TEST_CASE("hands: joined wrists are within 1 cm while IK is fully on") {
+TEST_CASE("hands: the skeleton's hand gives the palm offset and normal") {
+    Skeleton s = upper_body();
+    HandModel h = hand_model(s, find_arm(s, Side::Left, "dancer"));
+    CHECK(h.length == doctest::Approx(14));
+    CHECK(glm::length(h.axis - glm::dvec3(0, -1, 0)) < 1e-9);
+    CHECK(glm::length(h.palm_normal - glm::dvec3(0, 0, 1)) < 1e-9);  // a hanging left arm's palm faces the body (+Z)
+    s.joints[4].has_end_site = false;                                 // no hand: 0.4 x the forearm
+    CHECK(hand_model(s, find_arm(s, Side::Left, "dancer")).length == doctest::Approx(10));
+}
+
+TEST_CASE("hands: joined hands meet palm to palm, wrists a palm offset apart each") {
     Motion l = dancer(false, 480), p = dancer(true, 480);
     PlanKeys keys = test_keys();
     HandsOptions o;
     HandsReport r = join_hands(l, p, keys, o);
     CHECK(r.frames == 480);
     CHECK(r.solved_arms > 0);
-    int checked = 0;
-    for (int f = 0; f < 480; ++f) {
-        double t = f * l.frame_time;
-        if (ik_weight(keys.partner.hand[0], t, o.blend) < 1) continue;
-        WorldPose a = l.world_pose(f), b = p.world_pose(f);
+    CHECK(r.short_of_target == 0);
+    int held = for_held_frames(l, p, keys, o.blend, [&](int, const WorldPose& a, const WorldPose& b) {
         // leader left (4) with partner right (7); leader right (7) with partner left (4)
-        CHECK(glm::length(a.positions[4] - b.positions[7]) < 1.0);
-        CHECK(glm::length(a.positions[7] - b.positions[4]) < 1.0);
-        ++checked;
+        for (auto [lw, pw] : {std::pair{4, 7}, std::pair{7, 4}}) {
+            CHECK(glm::length(palm_point(l, a, lw) - palm_point(p, b, pw)) < 0.5);
+            double wrists = glm::length(a.positions[lw] - b.positions[pw]);
+            CHECK(wrists > 12);  // about the two palm offsets (7 cm each, level) ...
+            CHECK(wrists < 16);  // ... not the thesis' wrist on wrist
+            CHECK(angle_between(palm_normal(l, a, lw), palm_normal(p, b, pw)) > 170);
+            CHECK(palm_normal(l, a, lw).y > 0.99);  // his palm up, hers down
+        }
+    });
+    CHECK(held > 100);
+    CHECK(r.worst_joined_gap < 0.5);
+    CHECK(r.held_frames == held);
+    CHECK(r.held_wrist_median == doctest::Approx(14).epsilon(0.1));
+    CHECK(r.palms_facing == 1.0);
+    CHECK(r.contact_within_2cm == 1.0);
+}
+
+TEST_CASE("hands: without contact the wrists coincide, as in the thesis") {
+    Motion l = dancer(false, 480), p = dancer(true, 480);
+    PlanKeys keys = test_keys();
+    HandsOptions o;
+    o.contact = false;
+    HandsReport r = join_hands(l, p, keys, o);
+    for_held_frames(l, p, keys, o.blend, [&](int, const WorldPose& a, const WorldPose& b) {
+        CHECK(glm::length(a.positions[4] - b.positions[7]) < 0.5);
+    });
+    CHECK(r.held_wrist_median < 0.5);
+}
+
+TEST_CASE("hands: the cup grip holds at the leader's fingers") {
+    Motion l = dancer(false, 480), p = dancer(true, 480);
+    PlanKeys keys;
+    for (auto& hand : keys.partner.hand) add_span(hand, 1.0, 3.0, "Opposite", Grip::Cup);
+    HandsReport r = join_hands(l, p, keys, HandsOptions{});
+    for_held_frames(l, p, keys, 0.2, [&](int, const WorldPose& a, const WorldPose& b) {
+        CHECK(glm::length(palm_point(l, a, 4, 0.8) - palm_point(p, b, 7, 0.7)) < 0.5);
+        double wrists = glm::length(a.positions[4] - b.positions[7]);
+        CHECK(wrists > 18);  // 0.8 x 14 + 0.7 x 14 = 21 cm, level
+    });
+    CHECK(r.contact_within_2cm == 1.0);
+}
+
+TEST_CASE("hands: the closed grip: joined at shoulder height, his right on her back, her left on his shoulder") {
+    Motion l = dancer(false, 240), p = dancer(true, 240);
+    for (auto& x : p.root_positions) x.x = 30;  // closed position dancing is close
+    PlanKeys keys;
+    for (DancerKeys* d : {&keys.leader, &keys.partner})
+        for (auto& hand : d->hand) add_span(hand, -10, 10, "Opposite", Grip::Closed);
+    HandsReport r = join_hands(l, p, keys, HandsOptions{});
+    CHECK(r.short_of_target == 0);
+    for (int f = 0; f < 240; f += 11) {
+        WorldPose a = l.world_pose(f), b = p.world_pose(f);
+        // His left and her right, palms touching upright at about shoulder height (145 cm).
+        glm::dvec3 joined = palm_point(l, a, 4);
+        CHECK(glm::length(joined - palm_point(p, b, 7)) < 0.5);
+        CHECK(joined.y > 140);
+        CHECK(angle_between(palm_normal(l, a, 4), palm_normal(p, b, 7)) > 170);
+        // His right palm behind her spine (x = 30): on her back, facing her front (-X toward him).
+        glm::dvec3 back = palm_point(l, a, 7);
+        CHECK(back.x > 30 + 5);
+        CHECK(palm_normal(l, a, 7).x < -0.9);
+        // Her left palm on his right shoulder (joint 5), from above.
+        CHECK(glm::length(palm_point(p, b, 4) - a.positions[5]) < 0.5);
+        CHECK(palm_normal(p, b, 4).y < -0.9);
     }
-    CHECK(checked > 100);
-    CHECK(r.worst_joined_gap < 1.0);
+    CHECK(r.held_pairs > 0);
+}
+
+TEST_CASE("hands: elbows bend only forward about their hinge, never past 150 degrees, straight only at full reach") {
+    for (double apart : {70.0, 40.0, 15.0}) {  // comfortable, close, and too close to bend that far
+        Motion l = dancer(false, 480), p = dancer(true, 480);
+        for (auto& x : p.root_positions) x.x = apart;
+        PlanKeys keys;
+        for (DancerKeys* d : {&keys.leader, &keys.partner})
+            for (auto& hand : d->hand) add_span(hand, -10, 10, "Opposite");
+        HandsReport r = join_hands(l, p, keys, HandsOptions{});
+        CAPTURE(apart);
+        CHECK(r.elbow_frames == 4 * 480);
+        CHECK(r.elbow_backwards == 0);
+        CHECK(r.elbow_off_hinge == 0);
+        CHECK(r.elbow_straight == 0);  // full reach is 2 x 53 cm: never needed here
+        for (const Motion* m : {&l, &p})
+            for (int f = 0; f < 480; f += 7) {
+                WorldPose w = m->world_pose(f);
+                for (int s : {2, 5}) {
+                    glm::dvec3 upper = w.positions[s + 1] - w.positions[s], fore = w.positions[s + 2] - w.positions[s + 1];
+                    CHECK(angle_between(upper, fore) <= 150 + 1e-6);
+                    // On the hinge (+Z in the shoulder's frame, from the animation): bent toward the
+                    // front of the upper arm, never away from it.
+                    glm::dvec3 hinge = w.orientations[s] * glm::dvec3(0, 0, 1);
+                    CHECK(std::abs(glm::dot(glm::normalize(fore), hinge)) < 1e-6);
+                    CHECK(glm::dot(glm::cross(upper, fore), hinge) >= -1e-6);
+                }
+            }
+    }
+}
+
+TEST_CASE("hands: the elbow stays below the shoulder-wrist line and out of the chest") {
+    Motion l = dancer(false, 240), p = dancer(true, 240);
+    // An animation with the elbows raised high and inward (a chicken wing) that the swivel would copy.
+    for (Motion* m : {&l, &p})
+        for (int f = 0; f < 240; ++f) {
+            m->rotation(f, 2) = glm::angleAxis(-2.6, glm::dvec3(1, 0, 0)) * about_z(1.2);
+            m->rotation(f, 5) = glm::angleAxis(2.6, glm::dvec3(1, 0, 0)) * about_z(1.2);
+        }
+    PlanKeys keys;
+    for (DancerKeys* d : {&keys.leader, &keys.partner})
+        for (auto& hand : d->hand) add_span(hand, -10, 10, "Opposite");
+    for (bool limits : {true, false}) {
+        Motion l2 = l, p2 = p;
+        HandsOptions o;
+        o.limits = limits;
+        join_hands(l2, p2, keys, o);
+        double worst_rise = -1, worst_inward = -1;
+        for (const Motion* m : {&l2, &p2})
+            for (int f = 0; f < 240; f += 5) {
+                WorldPose w = m->world_pose(f);
+                for (int s : {2, 5}) {
+                    glm::dvec3 sh = w.positions[s], el = w.positions[s + 1], wr = w.positions[s + 2];
+                    glm::dvec3 n = glm::normalize(wr - sh), off = glm::normalize((el - sh) - glm::dot(el - sh, n) * n);
+                    glm::dvec3 inward = w.positions[1] - sh;  // toward the spine, level
+                    inward.y = 0;
+                    worst_rise = std::max(worst_rise, glm::dot(off, glm::dvec3(0, 1, 0)));
+                    worst_inward = std::max(worst_inward, glm::dot(off, glm::normalize(inward)));
+                }
+            }
+        CAPTURE(limits);
+        if (limits) {
+            CHECK(worst_rise <= 0.25 + 1e-6);
+            CHECK(worst_inward <= 0.5 + 1e-6);
+        } else {  // the precondition: without limits the raised, inward elbow is copied
+            CHECK(worst_rise > 0.5);
+            CHECK(worst_inward > 0.5);
+        }
+    }
+}
+
+TEST_CASE("hands: elbows do not flip from one frame to the next while held") {
+    // The animated elbows swing up past the shoulder-target line, where the swivel angle is
+    // ill-defined, and the wanted swivel crosses the far side of the elbow's range.
+    Motion l = dancer(false, 480), p = dancer(true, 480);
+    PlanKeys keys = test_keys();
+    HandsOptions o;
+    o.blend = 0;  // only the switches themselves may jump
+    join_hands(l, p, keys, o);
+    double worst = 0;
+    for (const Motion* m : {&l, &p}) {
+        WorldPose prev = m->world_pose(0);
+        for (int f = 1; f < 480; ++f) {
+            WorldPose cur = m->world_pose(f);
+            double t0 = (f - 1) * l.frame_time, t1 = f * l.frame_time;
+            if (ik_weight(keys.partner.hand[0], t0, 0) == 1 && ik_weight(keys.partner.hand[0], t1, 0) == 1)
+                for (int elbow : {3, 6}) worst = std::max(worst, glm::length(cur.positions[elbow] - prev.positions[elbow]));
+            prev = std::move(cur);
+        }
+    }
+    CHECK(worst < 10);  // the animation's own elbows move up to ~4 cm a frame; a flip is ~30
 }
 
 TEST_CASE("hands: frames away from any IK span are left exactly as they were") {
@@ -146,9 +341,9 @@ TEST_CASE("hands: the closed setup holds a hand on the shoulder and the hip") {
     join_hands(l, p, closed_keys(p.duration()), o);
     for (int f = 0; f < 120; f += 7) {
         WorldPose a = l.world_pose(f), b = p.world_pose(f);
-        CHECK(glm::length(a.positions[4] - b.positions[7]) < 1.0);    // joined hands
-        CHECK(glm::length(b.positions[4] - a.positions[5]) < 1.0);    // partner's left on the leader's right shoulder
-        CHECK(glm::length(a.positions[7] - b.positions[8]) < 1.0);    // leader's right on the partner's left hip
+        CHECK(glm::length(palm_point(l, a, 4) - palm_point(p, b, 7)) < 1.0);  // joined hands
+        CHECK(glm::length(palm_point(p, b, 4) - a.positions[5]) < 1.0);       // partner's left on the leader's right shoulder
+        CHECK(glm::length(palm_point(l, a, 7) - b.positions[8]) < 1.0);       // leader's right on the partner's left hip
     }
 }
 
