@@ -156,6 +156,10 @@ void Options::fail(const char* key, std::string_view expected) const {
     push(key);
     std::string got = luaL_typename(L_, -1);
     if (lua_type(L_, -1) == LUA_TNUMBER || lua_type(L_, -1) == LUA_TSTRING) got += " " + std::string(lua_tostring(L_, -1));
+    if (luaL_getmetafield(L_, -1, "__name") != LUA_TNIL) {  // an object: name its class ("got duet.Moves")
+        if (lua_type(L_, -1) == LUA_TSTRING) got = lua_tostring(L_, -1);
+        lua_pop(L_, 1);
+    }
     lua_pop(L_, 1);
     throw ArgError(fname_ + ": option '" + key + "': " + std::string(expected) + " expected, got " + got);
 }
@@ -245,6 +249,10 @@ void set_field(lua_State* L, const char* key, const char* value) {
 void set_field_bool(lua_State* L, const char* key, bool value) {
     lua_pushboolean(L, value);
     lua_setfield(L, -2, key);
+}
+
+void set_field_measured(lua_State* L, const char* key, double value) {
+    if (std::isfinite(value)) set_field(L, key, value);
 }
 
 void new_module(lua_State* L, const luaL_Reg* functions) {

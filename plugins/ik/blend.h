@@ -7,6 +7,7 @@
 #pragma once
 
 #include "duet/danceplan.h"
+#include "duet/motion.h"
 
 #include <string>
 #include <vector>
@@ -21,8 +22,8 @@ struct HandSpan {
     Grip grip = Grip::Palm;  // how a joined pair holds (duet/danceplan.h)
 };
 
-// 3x^2 - 2x^3 on [0, 1], clamped outside.
-double smoothstep(double x);
+// 3x^2 - 2x^3 on [0, 1], clamped outside (the model's, duet/motion.h).
+using duet::smoothstep;
 
 // The IK weight in [0, 1] at time t. Spans must be in time order and not overlap.
 double ik_weight(const std::vector<HandSpan>& spans, double t, double blend);

@@ -25,8 +25,10 @@ constexpr double kHalfPalm = 1.0;               // cm: the palm's surface is thi
 constexpr double kElbowMax = 150 * kDeg;        // the most an elbow flexes
 constexpr double kElbowAboveLine = 0.25;        // sin of how far the elbow may rise above the shoulder-wrist line
 constexpr double kElbowInward = 0.5;            // sin of how far it may point into the chest
-constexpr double kBackDepth = 10;
-constexpr double kSwivelPull = 0.3;             // how strongly the swivel leans toward "elbow down" (share of the upper arm)               // cm from the chest joint to the back's surface
+constexpr double kBackDepth = 10;              // cm from the chest joint to the back's surface
+constexpr double kFingerBias = 20;             // cm (joined_goals)
+constexpr double kSwivelSpeed = 3.0;            // rad/s: the most the limits' share of the swivel changes (about 1.5 cm of elbow a frame at 60 fps)
+constexpr double kSwivelFollow = 12.0;          // rad/s: the most the whole swivel turns
 
 Side other(Side s) { return s == Side::Left ? Side::Right : Side::Left; }
 
@@ -172,8 +174,10 @@ struct Hand {
     const HandSpan* resolved = nullptr;  // the span `target` was resolved for
     bool active = false;
     int frame = -1;                  // the frame being solved
-    int last_solved = -10;           // the last frame this arm was solved on ...
-    glm::dvec3 last_elbow_dir{0.0};  // ... and where its elbow went (unit, from the shoulder)
+    int elbow_frame = -10;           // the frame `elbow_dir` is from ...
+    glm::dvec3 elbow_dir{0.0};       // ... where the elbow went (unit, from the shoulder), blended or animated
+    int solved_frame = -10;          // the last frame solved under limits ...
+    double swivel_offset = 0;        // ... and how far the limits turned the animated swivel there
 };
 
 // A wanted hand orientation (world): the hand's axis, its palm normal, and where along the hand
@@ -195,6 +199,7 @@ HandGoal goal_of(glm::dvec3 axis, const glm::dvec3& normal, double along) {
 // The full IK solution of one arm, as local rotations of shoulder, elbow and (with a goal) hand.
 struct ArmIK {
     glm::dquat shoulder{1, 0, 0, 0}, elbow{1, 0, 0, 0}, hand{1, 0, 0, 0};
+    glm::dquat parent_world{1, 0, 0, 0};  // the shoulder's parent, as solved against
     bool has_hand = false;
     glm::dvec3 wrist{0.0};  // where the wrist ends (the target when reached)
     bool reached = false;
@@ -264,20 +269,13 @@ void hand_rotation(const ArmModel& m, const HandGoal& goal, const glm::dquat& sh
     r.has_hand = true;
 }
 
-// The animated elbow's swivel, leaning toward the previous frame's elbow (or "elbow down",
-// psi = 0, on a hand's first frame) as the animated elbow nears the shoulder-target line, where
-// its angle is ill-defined: an elbow passing by the line would otherwise flip the arm to the
-// other side from one frame to the next.
-double steady_swivel(const SwivelCircle& c, const glm::dvec3& shoulder, const glm::dvec3& elbow, double upper,
-                     const glm::dvec3* previous_dir) {
-    glm::dvec3 q = elbow - shoulder, pull = previous_dir ? *previous_dir : -c.u;
-    pull = kSwivelPull * upper * pull;
-    if (!previous_dir) pull = -pull;  // toward +u: the reference axis, down
-    double x = glm::dot(q + pull, c.u), y = glm::dot(q + pull, c.v);
-    return std::atan2(y, x);
+// psi moved from `from` toward `to` the short way round, by at most `step`.
+double swivel_toward(double from, double to, double step) {
+    double d = std::remainder(to - from, 2 * kPi);
+    return from + std::clamp(d, -step, step);
 }
 
-ArmIK solve_hand(Hand& h, const glm::dvec3& target, const HandGoal* goal, const HandsOptions& o) {
+ArmIK solve_hand(Hand& h, const glm::dvec3& target, const HandGoal* goal, double weight, const HandsOptions& o) {
     const WorldPose& w = *h.pose;
     const ArmModel& m = h.model;
     const Skeleton& sk = h.motion->skeleton;
@@ -293,18 +291,37 @@ ArmIK solve_hand(Hand& h, const glm::dvec3& target, const HandGoal* goal, const 
     if (o.limits) p.limits = &elbow_limits();
     double psi = o.swivel;
     SwivelCircle c = swivel_circle(p);
-    bool continuing = h.last_solved == h.frame - 1;
-    if (o.swivel_from_elbow) psi = steady_swivel(c, s, e, p.upper, continuing ? &h.last_elbow_dir : nullptr);
+    // The previous frame's elbow (as blended, or as animated where this arm was not solved) on
+    // this frame's circle: the swivel starts there and turns at most kSwivelSpeed, so it never
+    // flips, neither in a hold nor where a hold begins, ends or changes.
+    double previous = swivel_of(c, s, s + h.elbow_dir, 0.0);
+    bool continuing = h.elbow_frame == h.frame - 1 && h.solved_frame == h.frame - 1;
+    if (o.swivel_from_elbow) psi = swivel_of(c, s, e, previous);
     if (o.limits) {
         // Outside the range: the feasible swivel nearest the previous frame's, not the wanted
         // one, so the elbow does not jump between the range's two ends as the wanted one
         // crosses the far side.
         SwivelConstraints k = torso_swivel_limits(c, torso);
         bool feasible = true;
-        double previous = continuing ? swivel_of(c, s, s + h.last_elbow_dir, psi) : psi;
-        if (continuing && k.margin(psi) < 0) psi = previous;
+        double wanted = psi;
+        if (k.margin(psi) < 0) psi = previous;
         psi = nearest_feasible(k, psi, &feasible);
+        // The limits' share of the swivel (what they turn the animated elbow by) changes at
+        // most kSwivelSpeed: where the feasible range jumps, the elbow glides; where no limit
+        // binds, the elbow follows the animation without lag. A new hold starts from the
+        // animated (= previous) elbow, or limited at once when it starts at full weight (no
+        // blend to hide anything).
+        double target = std::remainder(psi - wanted, 2 * kPi);
+        double from = continuing ? h.swivel_offset : weight >= 1 ? target : std::remainder(previous - wanted, 2 * kPi);
+        double offset = swivel_toward(from, target, kSwivelSpeed * h.motion->frame_time);
+        psi = wanted + offset;
+        h.swivel_offset = offset;
     }
+    // And the swivel as a whole turns at most kSwivelFollow from the previous frame's: where the
+    // animated elbow passes by the shoulder-target line its angle turns round at once.
+    if ((o.swivel_from_elbow || o.limits) && (continuing || weight < 1))
+        psi = swivel_toward(previous, psi, kSwivelFollow * h.motion->frame_time);
+    h.solved_frame = h.frame;
     p.swivel = psi;
     ArmPose a = solve_arm(p);
     int parent = sk.joints[m.arm.shoulder].parent;
@@ -314,8 +331,7 @@ ArmIK solve_hand(Hand& h, const glm::dvec3& target, const HandGoal* goal, const 
     if (o.limits && glm::length(m.hinge) > 0.5) hinge_rotations(m, a, parent_world, r, &shoulder_world);
     else shortest_arc_rotations(m, w, a, parent_world, r, &shoulder_world);
     if (goal) hand_rotation(m, *goal, shoulder_world, r);
-    h.last_solved = h.frame;
-    h.last_elbow_dir = unit_or(a.elbow - s, -torso.up);
+    r.parent_world = parent_world;
     r.wrist = a.wrist;
     r.reached = a.reached;
     return r;
@@ -377,8 +393,11 @@ void joined_goals(Grip grip, const glm::dvec3& contact, const glm::dvec3& s_lead
         goal[1] = goal_of(kUp, -across, 0.5);
         return;
     }
-    glm::dvec3 a_leader = unit_or(horizontal(contact - s_leader), across);
-    glm::dvec3 a_partner = unit_or(horizontal(contact - s_partner), -across);
+    // Leaning toward `across` by kFingerBias cm keeps the fingers' direction smooth where the
+    // contact passes over a shoulder (the horizontal direction alone would turn round at once,
+    // and the palm offset with it).
+    glm::dvec3 a_leader = unit_or(horizontal(contact - s_leader) + kFingerBias * across, across);
+    glm::dvec3 a_partner = unit_or(horizontal(contact - s_partner) - kFingerBias * across, -across);
     goal[0] = goal_of(a_leader, kUp, grip == Grip::Cup ? 0.8 : 0.5);
     goal[1] = goal_of(a_partner, -kUp, grip == Grip::Cup ? 0.7 : 0.5);
 }
@@ -415,6 +434,10 @@ void blend_into(Hand& h, int f, const ArmIK& ik, double weight, HandsReport& rep
     blend(h.model.arm.shoulder, ik.shoulder);
     blend(h.model.arm.elbow, ik.elbow);
     if (ik.has_hand) blend(h.model.arm.wrist, ik.hand);
+    // Where the elbow went, for the next frame's swivel.
+    const Skeleton& sk = h.motion->skeleton;
+    h.elbow_dir = unit_or(ik.parent_world * h.motion->rotation(f, h.model.arm.shoulder) * sk.joints[h.model.arm.elbow].offset, h.elbow_dir);
+    h.elbow_frame = f;
 }
 
 // A joined pair at full weight, kept for the report's contact figures.
@@ -565,6 +588,10 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
             Hand& h = hands[i];
             h.pose = &pose[i / 2];
             h.frame = f;
+            if (h.has_model && h.elbow_frame != f - 1) {  // not solved last frame: as animated
+                const auto& q = h.pose->positions;
+                h.elbow_dir = unit_or(q[h.model.arm.elbow] - q[h.model.arm.shoulder], glm::dvec3(0, -1, 0));
+            }
             h.active = false;
             const HandSpan* span = span_at(*h.spans, t, o.blend);
             h.weight = span ? ik_weight(*h.spans, t, o.blend) : 0.0;
@@ -593,7 +620,7 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
                 }
                 HandGoal goal = point_goal(h, point, h.target.back ? &back_normal : nullptr);
                 glm::dvec3 wrist = o.contact ? point - goal.palm_offset(h.model.hand) : point;
-                blend_into(h, f, solve_hand(h, wrist, o.contact ? &goal : nullptr, o), h.weight, report);
+                blend_into(h, f, solve_hand(h, wrist, o.contact ? &goal : nullptr, h.weight, o), h.weight, report);
                 continue;
             }
             glm::dvec3 mine = h.pose->positions[h.model.arm.wrist], theirs = other_pose.positions[g.model.arm.wrist];
@@ -601,7 +628,7 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
             if (!joined) {  // the facing hand is busy elsewhere: meet its wrist as animated
                 HandGoal goal = point_goal(h, theirs, nullptr);
                 glm::dvec3 wrist = o.contact ? theirs - goal.palm_offset(h.model.hand) : theirs;
-                blend_into(h, f, solve_hand(h, wrist, o.contact ? &goal : nullptr, o), h.weight, report);
+                blend_into(h, f, solve_hand(h, wrist, o.contact ? &goal : nullptr, h.weight, o), h.weight, report);
                 continue;
             }
             // A joined pair: both palms to one contact point, with the pair's weight.
@@ -624,13 +651,13 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
             }
             const HandGoal* gl = o.contact ? &goal[0] : nullptr;
             const HandGoal* gp = o.contact ? &goal[1] : nullptr;
-            ArmIK il = solve_hand(hl, contact - off[0], gl, o), ip = solve_hand(hp, contact - off[1], gp, o);
+            ArmIK il = solve_hand(hl, contact - off[0], gl, w, o), ip = solve_hand(hp, contact - off[1], gp, w, o);
             // No point within both reaches (shoulders too far apart): one falls short, the other
             // meets its palm where it ended.
             if (!il.reached || !ip.reached) {
                 double short_l = glm::length(il.wrist - (contact - off[0])), short_p = glm::length(ip.wrist - (contact - off[1]));
-                if (short_l >= short_p) ip = solve_hand(hp, il.wrist + off[0] - off[1], gp, o);
-                else il = solve_hand(hl, ip.wrist + off[1] - off[0], gl, o);
+                if (short_l >= short_p) ip = solve_hand(hp, il.wrist + off[0] - off[1], gp, w, o);
+                else il = solve_hand(hl, ip.wrist + off[1] - off[0], gl, w, o);
             }
             blend_into(hl, f, il, w, report);
             blend_into(hp, f, ip, w, report);

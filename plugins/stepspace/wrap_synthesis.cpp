@@ -13,6 +13,8 @@
 #include "evaluate.h"
 #include "synthesis.h"
 
+#include "wrap_stepspace.h"
+
 #include "duet/luax.h"
 
 #include <cmath>
@@ -21,30 +23,26 @@ namespace duet::stepspace {
 
 namespace {
 
-void set_measured(lua_State* L, const char* key, double v) {
-    if (std::isfinite(v)) lua::set_field(L, key, v);
-}
-
 void push_dancer(lua_State* L, const DancerEvaluation& e) {
     lua_createtable(L, 0, 20);
     lua::set_field(L, "steps", e.steps);
-    set_measured(L, "placement_mean_cm", e.placement_mean_cm);
-    set_measured(L, "placement_max_cm", e.placement_max_cm);
-    set_measured(L, "heading_error_mean_deg", e.heading_error_mean_deg);
-    set_measured(L, "heading_error_max_deg", e.heading_error_max_deg);
+    lua::set_field_measured(L, "placement_mean_cm", e.placement_mean_cm);
+    lua::set_field_measured(L, "placement_max_cm", e.placement_max_cm);
+    lua::set_field_measured(L, "heading_error_mean_deg", e.heading_error_mean_deg);
+    lua::set_field_measured(L, "heading_error_max_deg", e.heading_error_max_deg);
     lua::set_field(L, "touchdowns_found", e.touchdowns_found);
     lua::set_field(L, "touchdowns_within_frame", e.touchdowns_within_frame);
-    set_measured(L, "timing_mean_ms", e.timing_mean_ms);
-    set_measured(L, "timing_max_ms", e.timing_max_ms);
+    lua::set_field_measured(L, "timing_mean_ms", e.timing_mean_ms);
+    lua::set_field_measured(L, "timing_max_ms", e.timing_max_ms);
     lua::set_field(L, "stances", e.stances);
-    set_measured(L, "slide_mean_cm", e.slide_mean_cm);
-    set_measured(L, "slide_max_cm", e.slide_max_cm);
-    set_measured(L, "contact_to_beat_mean_ms", e.contact_to_beat_mean_ms);
-    set_measured(L, "contact_to_beat_median_ms", e.contact_to_beat_median_ms);
+    lua::set_field_measured(L, "slide_mean_cm", e.slide_mean_cm);
+    lua::set_field_measured(L, "slide_max_cm", e.slide_max_cm);
+    lua::set_field_measured(L, "contact_to_beat_mean_ms", e.contact_to_beat_mean_ms);
+    lua::set_field_measured(L, "contact_to_beat_median_ms", e.contact_to_beat_median_ms);
     lua::set_field(L, "root_drift_cm", e.root_drift_cm);
     lua::set_field(L, "root_wander_cm", e.root_wander_cm);
     lua::set_field(L, "heading_drift_deg", e.heading_drift_deg);
-    set_measured(L, "frame_ms", e.frame_time * 1000);
+    lua::set_field_measured(L, "frame_ms", e.frame_time * 1000);
     lua_createtable(L, int(e.timing_ms.size()), 0);
     for (size_t i = 0; i < e.timing_ms.size(); ++i) {
         if (std::isfinite(e.timing_ms[i])) lua_pushnumber(L, e.timing_ms[i]);
@@ -57,15 +55,19 @@ void push_dancer(lua_State* L, const DancerEvaluation& e) {
 // The footplan value at the top of the stack, or nullptr for nil.
 std::shared_ptr<DancerFootplan> footplan_at(lua_State* L, int idx, const lua::Options& o) {
     if (lua_isnil(L, idx)) return nullptr;
-    auto fp = lua::test_object<DancerFootplan>(L, idx, "duet.Footplan");
+    auto fp = lua::test_object<DancerFootplan>(L, idx);
     if (!fp) o.fail("footplans", "{leader, partner} of duet.Footplan");
     return fp;
 }
 
-int synthesize_lua(lua_State* L) {
+
+
+} // namespace
+
+int w_synthesize(lua_State* L) {
     return lua::guard(L, [&] {
-        const auto& fp = lua::check_object<DancerFootplan>(L, 1, "duet.Footplan");
-        const auto& db = lua::check_object<StepDatabase>(L, 2, "duet.StepDatabase");
+        const auto& fp = lua::check_object<DancerFootplan>(L, 1);
+        const auto& db = lua::check_object<StepDatabase>(L, 2);
         SynthesisOptions so;
         if (!lua_isnoneornil(L, 3)) {
             lua::Options o(L, 3, "stepspace.synthesize", {"fps", "seed", "role", "candidates", "continuity", "variety", "timing_weight",
@@ -91,7 +93,7 @@ int synthesize_lua(lua_State* L) {
         }
         SynthesisReport report;
         auto motion = std::make_shared<Motion>(synthesize(*fp, *db, so, &report));
-        lua::push_object(L, "duet.Motion", std::move(motion));
+        lua::push_object(L, std::move(motion));
         lua_createtable(L, 0, 6);
         lua::set_field(L, "role", report.role);
         lua::set_field(L, "steps", int(report.chosen.size()));
@@ -111,20 +113,11 @@ int synthesize_lua(lua_State* L) {
     });
 }
 
-int evaluate_lua(lua_State* L) {
+int w_evaluate(lua_State* L) {
     return lua::guard(L, [&] {
         lua::Options o(L, 1, "stepspace.evaluate", {"leader", "partner", "footplans", "song"});
-        o.require("leader");
-        o.push("leader");
-        auto leader = lua::test_object<Motion>(L, -1, "duet.Motion");
-        if (!leader) o.fail("leader", "duet.Motion");
-        lua_pop(L, 1);
-        std::shared_ptr<Motion> partner;
-        if (o.push("partner") != LUA_TNIL) {
-            partner = lua::test_object<Motion>(L, -1, "duet.Motion");
-            if (!partner) o.fail("partner", "duet.Motion");
-        }
-        lua_pop(L, 1);
+        auto leader = o.object<Motion>("leader", true);
+        auto partner = o.object<Motion>("partner");
         std::shared_ptr<DancerFootplan> plans[2];
         const int t = o.push("footplans");
         if (t == LUA_TTABLE) {
@@ -137,12 +130,7 @@ int evaluate_lua(lua_State* L) {
             o.fail("footplans", "{leader, partner} of duet.Footplan");
         }
         lua_pop(L, 1);
-        std::shared_ptr<Song> song;
-        if (o.push("song") != LUA_TNIL) {
-            song = lua::test_object<Song>(L, -1, "duet.Song");
-            if (!song) o.fail("song", "duet.Song");
-        }
-        lua_pop(L, 1);
+        auto song = o.object<Song>("song");
 
         const DancerEvaluation el = evaluate_dancer(*leader, plans[0].get(), song.get());
         lua_createtable(L, 0, 3);
@@ -155,31 +143,17 @@ int evaluate_lua(lua_State* L) {
             const CoupleEvaluation c = evaluate_couple(*leader, *partner);
             push_dancer(L, combine(el, ep));
             lua::set_field(L, "frames", c.frames);
-            set_measured(L, "trunk_min_cm", c.trunk_min_cm);
-            set_measured(L, "legs_min_cm", c.legs_min_cm);
-            set_measured(L, "hip_median_cm", c.hip_median_cm);
-            set_measured(L, "hip_p5_cm", c.hip_p5_cm);
-            set_measured(L, "hip_min_cm", c.hip_min_cm);
-            set_measured(L, "hip_max_cm", c.hip_max_cm);
-            set_measured(L, "facing_fraction", c.facing_fraction);
+            lua::set_field_measured(L, "trunk_min_cm", c.trunk_min_cm);
+            lua::set_field_measured(L, "legs_min_cm", c.legs_min_cm);
+            lua::set_field_measured(L, "hip_median_cm", c.hip_median_cm);
+            lua::set_field_measured(L, "hip_p5_cm", c.hip_p5_cm);
+            lua::set_field_measured(L, "hip_min_cm", c.hip_min_cm);
+            lua::set_field_measured(L, "hip_max_cm", c.hip_max_cm);
+            lua::set_field_measured(L, "facing_fraction", c.facing_fraction);
             lua_setfield(L, -2, "couple");
         }
         return 1;
     });
-}
-
-} // namespace
-
-void open_footplan_api(lua_State* L);      // wrap_Footplan.cpp
-void open_naturalness_api(lua_State* L);   // wrap_naturalness.cpp
-
-// Adds footplans, load_footplan, synthesize, evaluate and naturalness to the module table on top of the stack.
-int open_synthesis_api(lua_State* L) {
-    open_footplan_api(L);
-    open_naturalness_api(L);
-    static const luaL_Reg functions[] = {{"synthesize", synthesize_lua}, {"evaluate", evaluate_lua}, {nullptr, nullptr}};
-    luaL_setfuncs(L, functions, 0);
-    return 0;
 }
 
 } // namespace duet::stepspace

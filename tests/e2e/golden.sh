@@ -27,15 +27,21 @@ for mode in $modes; do
       echo "golden: skipped: $shared/mocap is absent (the CMU clips)"
       exit 77
     fi
-    # The report names the folder as given: pass it relative to the source folder, as the README does.
-    extra=(--mocap "$(realpath --relative-to="$src" "$shared/mocap")")
+    extra=(--mocap "$shared/mocap")
   fi
   for seed in 3 7 11; do
     out="$tmp/$mode-$seed"
     "$duet" scripts/salsa.lua --no-video --seed "$seed" --out "$out" "${extra[@]}" > "$out.log" 2>&1 ||
       { cat "$out.log"; echo "golden: the main job failed ($mode, seed $seed)" >&2; exit 1; }
     for f in $files; do
-      echo "$(sha256sum < "$out/$f" | cut -d' ' -f1)  $mode/seed$seed/$f"
+      # The report names the --mocap folder as given, which depends on where ../shared is: the
+      # checksum is of the report with that name replaced.
+      if [ "$mode" = mocap ] && [ "$f" = report.md ]; then
+        sum=$(sed "s|${shared}/mocap|<mocap>|g" "$out/$f" | sha256sum | cut -d' ' -f1)
+      else
+        sum=$(sha256sum < "$out/$f" | cut -d' ' -f1)
+      fi
+      echo "$sum  $mode/seed$seed/$f"
     done
   done
 done > "$tmp/now"

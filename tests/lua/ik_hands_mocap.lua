@@ -95,7 +95,7 @@ local lr, pr = stepspace.load_bvh(tmp .. ".leader"), stepspace.load_bvh(tmp)
 os.remove(tmp); os.remove(tmp .. ".leader")
 local saved_gap = worst_gap(lr, pr)
 print(string.format("after save and reload: worst gap %.3f cm", saved_gap))
-assert(saved_gap < 1.0)
+assert(math.abs(saved_gap - gap) < 0.5, "the saved joined hands differ from the ones in memory")
 
 -- Without the window the same check fails: IK pops.
 local l0, p0 = load()

@@ -1,6 +1,6 @@
 // duet/motion.h: a skeleton and its motion — the vocabulary of stepspace, ik and viewer.
 //
-// Conventions (the same as the BVH files in ../shared/mocap and FORMATS.md):
+// Conventions (those of the CMU BVH conversions duet reads; docs/formats.md):
 //  - World: right-handed, Y up, centimetres, seconds.
 //  - A joint's local rotation is relative to its parent; offsets are in the parent's frame.
 //    World orientation = parent world orientation * local rotation;
@@ -107,5 +107,13 @@ double yaw_of(const glm::dvec3& direction);
 glm::dvec3 direction_of_yaw(double yaw);
 // Wraps an angle into (-π, π].
 double wrap_angle(double radians);
+
+// Spherical interpolation along the shorter arc (q and -q are the same rotation), normalized.
+glm::dquat slerp_short(glm::dquat a, glm::dquat b, double t);
+// The Hermite smoothstep 3u² - 2u³ of u clamped to [0, 1]: the ease of every blend and swing.
+inline double smoothstep(double u) {
+    u = u < 0 ? 0 : u > 1 ? 1 : u;
+    return u * u * (3 - 2 * u);
+}
 
 } // namespace duet
