@@ -26,6 +26,8 @@ constexpr double kElbowMax = 150 * kDeg;        // the most an elbow flexes
 constexpr double kElbowAboveLine = 0.25;        // sin of how far the elbow may rise above the shoulder-wrist line
 constexpr double kElbowInward = 0.5;            // sin of how far it may point into the chest
 constexpr double kBackDepth = 10;              // cm from the chest joint to the back's surface
+constexpr double kLeanFrom = 0.93;             // share of both arms' reach beyond which the clavicles lean
+constexpr double kClavicleMax = 30 * kDeg;      // the most a clavicle turns toward the partner
 constexpr double kFingerBias = 20;             // cm (joined_goals)
 constexpr double kSwivelSpeed = 3.0;            // rad/s: the most the limits' share of the swivel changes (about 1.5 cm of elbow a frame at 60 fps)
 constexpr double kSwivelFollow = 12.0;          // rad/s: the most the whole swivel turns
@@ -111,6 +113,7 @@ struct ArmModel {
     glm::dvec3 hinge{0.0};           // in the shoulder's frame, across upper_axis; +rotation = flexion; 0 = none found
     HandModel hand;
     int neck = -1, hips = 0;         // for the torso frame
+    int clavicle = -1;               // the shoulder's parent, when it has a parent itself (it can lean)
 };
 
 // The axis the animation's elbow bends about: the mean of upper x forearm over the frames where
@@ -145,6 +148,12 @@ ArmModel arm_model(const Motion& m, Side side, const std::string& who) {
     a.neck = find_joint(s, JointRole::Neck);
     if (a.neck < 0) a.neck = s.joints[a.arm.shoulder].parent;
     a.hips = std::max(0, find_joint(s, JointRole::Hips));
+    // A clavicle of its own: a parent of the shoulder with no other child (a spine joint
+    // carrying both arms would move the other arm too).
+    int c = s.joints[a.arm.shoulder].parent;
+    bool own = c >= 0 && s.joints[c].parent >= 0;
+    for (size_t j = 0; own && j < s.joints.size(); ++j) own = s.joints[j].parent != c || int(j) == a.arm.shoulder;
+    if (own) a.clavicle = c;
     return a;
 }
 
@@ -200,6 +209,8 @@ HandGoal goal_of(glm::dvec3 axis, const glm::dvec3& normal, double along) {
 struct ArmIK {
     glm::dquat shoulder{1, 0, 0, 0}, elbow{1, 0, 0, 0}, hand{1, 0, 0, 0};
     glm::dquat parent_world{1, 0, 0, 0};  // the shoulder's parent, as solved against
+    glm::dquat clavicle{1, 0, 0, 0};      // the shoulder's parent's local rotation, when it leaned
+    bool has_clavicle = false;
     bool has_hand = false;
     glm::dvec3 wrist{0.0};  // where the wrist ends (the target when reached)
     bool reached = false;
@@ -383,6 +394,31 @@ double folded_reach(const Hand& h) {
 }
 const glm::dvec3& shoulder_of(const Hand& h) { return h.pose->positions[h.model.arm.shoulder]; }
 
+// Reach with the body: the clavicle turns the shoulder toward `toward` by up to `shift` cm (at
+// most kClavicleMax). The arm's joints in `pose` move with it; *local is the clavicle's new local
+// rotation. False when it cannot lean (no clavicle, or nothing to do).
+bool lean_clavicle(Hand& h, WorldPose& pose, const glm::dvec3& toward, double shift, glm::dquat* local) {
+    const ArmModel& m = h.model;
+    if (m.clavicle < 0 || !(shift > 0)) return false;
+    auto& p = pose.positions;
+    auto& q = pose.orientations;
+    glm::dvec3 pc = p[m.clavicle], bone = p[m.arm.shoulder] - pc, want = toward - pc;
+    double len = glm::length(bone);
+    glm::dvec3 axis = glm::cross(bone, want);
+    if (len < 1e-6 || glm::length(axis) < 1e-9 * len * glm::length(want)) return false;
+    double between = std::atan2(glm::length(axis), glm::dot(bone, want));
+    double angle = std::min({shift / len, kClavicleMax, between});
+    glm::dquat r = glm::angleAxis(angle, glm::normalize(axis));
+    for (int j : {m.arm.shoulder, m.arm.elbow, m.arm.wrist}) {
+        p[j] = pc + r * (p[j] - pc);
+        q[j] = glm::normalize(r * q[j]);
+    }
+    q[m.clavicle] = glm::normalize(r * q[m.clavicle]);
+    int parent = h.motion->skeleton.joints[m.clavicle].parent;
+    *local = glm::normalize(glm::inverse(q[parent]) * q[m.clavicle]);
+    return true;
+}
+
 // The two hand goals of a joined pair meeting at `contact` ([0] the leader's hand, [1] the
 // partner's), by grip. Palm and cup: fingers toward the other (level), his palm up, hers down.
 // Closed: fingers up, palms toward each other.
@@ -434,6 +470,7 @@ void blend_into(Hand& h, int f, const ArmIK& ik, double weight, HandsReport& rep
     blend(h.model.arm.shoulder, ik.shoulder);
     blend(h.model.arm.elbow, ik.elbow);
     if (ik.has_hand) blend(h.model.arm.wrist, ik.hand);
+    if (ik.has_clavicle) blend(h.model.clavicle, ik.clavicle);
     // Where the elbow went, for the next frame's swivel.
     const Skeleton& sk = h.motion->skeleton;
     h.elbow_dir = unit_or(ik.parent_world * h.motion->rotation(f, h.model.arm.shoulder) * sk.joints[h.model.arm.elbow].offset, h.elbow_dir);
@@ -642,7 +679,18 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
             HandGoal goal[2];
             glm::dvec3 off[2] = {glm::dvec3(0.0), glm::dvec3(0.0)};
             // Two rounds: the goals (fingers toward the other) depend a little on the contact.
-            for (int round = 0; round < 2; ++round) {
+            // (A third after the clavicles leaned.)
+            glm::dquat clavicle[2];
+            bool leaned[2] = {false, false};
+            for (int round = 0; round < 3; ++round) {
+                if (round == 2) {
+                    if (!o.lean) break;
+                    double need = glm::length(shoulder_of(hl) + off[0] - shoulder_of(hp) - off[1]) -
+                                  kLeanFrom * (comfortable_reach(hl) + comfortable_reach(hp));
+                    if (!(need > 0)) break;
+                    leaned[0] = lean_clavicle(hl, pose[0], contact, need / 2, &clavicle[0]);
+                    leaned[1] = lean_clavicle(hp, pose[1], contact, need / 2, &clavicle[1]);
+                }
                 joined_goals(grip, contact, shoulder_of(hl), shoulder_of(hp), goal);
                 if (o.contact) off[0] = goal[0].palm_offset(hl.model.hand), off[1] = goal[1].palm_offset(hp.model.hand);
                 double inner_l = o.limits ? folded_reach(hl) : 0, inner_p = o.limits ? folded_reach(hp) : 0;
@@ -659,6 +707,8 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
                 if (short_l >= short_p) ip = solve_hand(hp, il.wrist + off[0] - off[1], gp, w, o);
                 else il = solve_hand(hl, ip.wrist + off[1] - off[0], gl, w, o);
             }
+            if (leaned[0]) il.clavicle = clavicle[0], il.has_clavicle = true;
+            if (leaned[1]) ip.clavicle = clavicle[1], ip.has_clavicle = true;
             blend_into(hl, f, il, w, report);
             blend_into(hp, f, ip, w, report);
             if (w >= 1) held.push_back({int(&hl - hands), int(&hp - hands), {goal[0].along, goal[1].along}});

@@ -25,6 +25,11 @@
 //    the shoulder-wrist line and out of the chest (swivel intervals, swivel_limits.h). Forearm
 //    twist toward the hand's goal goes into the elbow (about the forearm's own axis), the rest into
 //    the hand. All three rotations are slerped with the animation by the blend weight.
+//    The swivel never flips: it starts from the previous frame's elbow (as blended, or as
+//    animated), the limits' share of it changes at most 3 rad/s and the whole at most 12 rad/s.
+// 5. Reach with the body: when a joined pair's shoulders are further apart than 93 % of both
+//    arms' comfortable reach, each clavicle (a shoulder's parent with no other child) turns its
+//    shoulder toward the contact by half the shortfall, at most 30 degrees, with the pair's weight.
 #pragma once
 
 #include "blend.h"
@@ -72,6 +77,7 @@ struct HandsOptions {
     double swivel = 0.35;          // radians, elbow slightly out from straight down
     bool limits = true;            // elbow hinge and flexion, swivel range (false: the thesis' free arm)
     bool contact = true;           // palm contact and hand orientation (false: wrist on wrist, as the thesis)
+    bool lean = true;              // the clavicles lean toward a partner nearly out of reach (reach with the body)
 };
 
 // A hand of a skeleton as the contact model sees it.

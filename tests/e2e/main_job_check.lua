@@ -151,9 +151,8 @@ if flag ~= "--mocap" then
   assert(hands.palms_facing >= 0.9, ("palms facing in %.1f%% of held pairs"):format(100 * hands.palms_facing))
   assert(hands.elbow_backwards == 0, hands.elbow_backwards .. " elbow frames bent backwards")
   assert(hands.elbow_off_hinge <= 0.01 * hands.elbow_frames, "elbows off their hinge plane")
-  -- (The goal is 0.5 %; the rest are couples whose shoulders are more than two arms apart,
-  -- which needs reach with the body or the footplans: issue 16, item 3.)
-  assert(hands.short_of_target <= 0.01 * hands.solved_arms, hands.short_of_target .. " arm solves short of their target")
+  -- (The clavicles lean toward a partner nearly out of reach: reach with the body.)
+  assert(hands.short_of_target <= 0.005 * hands.solved_arms, hands.short_of_target .. " arm solves short of their target")
   local l2, p2 = pipeline.synthesize(fl, fp, pipeline.database())
   ik.hands { leader = l2, partner = p2, plan = plan, blend = 0 }
   local popped = false

@@ -5,7 +5,9 @@
 
 #include "hands.h"
 
+#include "duet/builtin_skeleton.h"
 #include "duet/error.h"
+#include "duet/joints.h"
 
 #include <algorithm>
 #include <utility>
@@ -408,4 +410,50 @@ TEST_CASE("hands: each solved elbow is the nearest to the animated one that reac
     CHECK(checked > 80);  // arm-frames
     CHECK(moved_wrist > 5);  // the IK did move the hands, and the elbows with them
     CHECK(worst <= 0.1);
+}
+
+// Reach with the body (hands.h, HandsOptions::lean): two built-in dancers (clavicles of their own)
+// drift apart from 80 to 190 cm, hands joined. Leaning the clavicles toward the partner keeps
+// more of the joined hands within reach; a clavicle turns only when the partner is far, and by
+// at most 30 degrees.
+TEST_CASE("hands: the clavicles lean toward a partner nearly out of reach") {
+    const int frames = 240;
+    auto drifting = [&](bool partner) {
+        Motion m;
+        m.skeleton = builtin_skeleton();
+        m.frame_time = 1.0 / 60;
+        m.resize(frames);
+        int arm[2] = {find_joint(m.skeleton, JointRole::LeftShoulder), find_joint(m.skeleton, JointRole::RightShoulder)};
+        for (int f = 0; f < frames; ++f) {
+            m.root_positions[f] = glm::dvec3(0, 95, partner ? 80 + 110.0 * f / frames : 0);
+            m.rotation(f, 0) = partner ? glm::angleAxis(std::numbers::pi, glm::dvec3(0, 1, 0)) : glm::dquat(1, 0, 0, 0);
+            for (int s = 0; s < 2; ++s) m.rotation(f, arm[s]) = glm::angleAxis((s == 0 ? -1 : 1) * 1.2, glm::dvec3(0, 0, 1));
+        }
+        return m;
+    };
+    const Motion l0 = drifting(false), p0 = drifting(true);
+    PlanKeys keys;
+    for (DancerKeys* d : {&keys.leader, &keys.partner})
+        for (auto& hand : d->hand) add_span(hand, -1, 10, "Opposite");
+    int short_of[2];
+    for (bool lean : {false, true}) {
+        Motion l = l0, p = p0;
+        HandsOptions o;
+        o.lean = lean;
+        short_of[lean] = join_hands(l, p, keys, o).short_of_target;
+        if (!lean) continue;
+        int clavicle = l.skeleton.joints[size_t(find_joint(l.skeleton, JointRole::LeftShoulder))].parent;
+        double first = 0, worst = 0;
+        for (int f = 0; f < frames; ++f) {
+            double turned = 2 * std::acos(std::min(1.0, std::abs(glm::dot(l.rotation(f, clavicle), l0.rotation(f, clavicle)))));
+            if (f == 0) first = turned;
+            worst = std::max(worst, turned);
+        }
+        CHECK(first == 0);  // 80 cm apart: the arms reach alone
+        CHECK(worst > 5 * std::numbers::pi / 180);
+        CHECK(worst <= 30 * std::numbers::pi / 180 + 1e-9);
+    }
+    MESSAGE("arm solves short of their target: " << short_of[0] << " without leaning, " << short_of[1] << " with");
+    CHECK(short_of[0] > 0);
+    CHECK(short_of[1] < short_of[0]);
 }
