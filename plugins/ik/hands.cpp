@@ -114,6 +114,7 @@ struct ArmModel {
     HandModel hand;
     int neck = -1, hips = 0;         // for the torso frame
     int clavicle = -1;               // the shoulder's parent, when it has a parent itself (it can lean)
+    double upper_length = 0, lower_length = 0, folded = 0;  // cm; folded: the wrist's nearest to the shoulder
 };
 
 // The axis the animation's elbow bends about: the mean of upper x forearm over the frames where
@@ -148,6 +149,10 @@ ArmModel arm_model(const Motion& m, Side side, const std::string& who) {
     a.neck = find_joint(s, JointRole::Neck);
     if (a.neck < 0) a.neck = s.joints[a.arm.shoulder].parent;
     a.hips = std::max(0, find_joint(s, JointRole::Hips));
+    double l1 = glm::length(s.joints[a.arm.elbow].offset), l2 = glm::length(s.joints[a.arm.wrist].offset);
+    a.upper_length = l1;
+    a.lower_length = l2;
+    a.folded = 1.02 * std::sqrt(std::max(0.0, l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(kElbowMax)));
     // A clavicle of its own: a parent of the shoulder with no other child (a spine joint
     // carrying both arms would move the other arm too).
     int c = s.joints[a.arm.shoulder].parent;
@@ -290,13 +295,13 @@ ArmIK solve_hand(Hand& h, const glm::dvec3& target, const HandGoal* goal, double
     const WorldPose& w = *h.pose;
     const ArmModel& m = h.model;
     const Skeleton& sk = h.motion->skeleton;
-    glm::dvec3 s = w.positions[m.arm.shoulder], e = w.positions[m.arm.elbow], wr = w.positions[m.arm.wrist];
+    glm::dvec3 s = w.positions[m.arm.shoulder], e = w.positions[m.arm.elbow];
     Torso torso = torso_of(m, w);
     ArmProblem p;
     p.shoulder = s;
     p.target = target;
-    p.upper = glm::length(e - s);
-    p.lower = glm::length(wr - e);
+    p.upper = m.upper_length;
+    p.lower = m.lower_length;
     p.ref_axis = -torso.up;
     p.ref_fallback = torso.inward;
     if (o.limits) p.limits = &elbow_limits();
@@ -322,9 +327,9 @@ ArmIK solve_hand(Hand& h, const glm::dvec3& target, const HandGoal* goal, double
         // binds, the elbow follows the animation without lag. A new hold starts from the
         // animated (= previous) elbow, or limited at once when it starts at full weight (no
         // blend to hide anything).
-        double target = std::remainder(psi - wanted, 2 * kPi);
-        double from = continuing ? h.swivel_offset : weight >= 1 ? target : std::remainder(previous - wanted, 2 * kPi);
-        double offset = swivel_toward(from, target, kSwivelSpeed * h.motion->frame_time);
+        double limited = std::remainder(psi - wanted, 2 * kPi);
+        double from = continuing ? h.swivel_offset : weight >= 1 ? limited : std::remainder(previous - wanted, 2 * kPi);
+        double offset = swivel_toward(from, limited, kSwivelSpeed * h.motion->frame_time);
         psi = wanted + offset;
         h.swivel_offset = offset;
     }
@@ -380,18 +385,10 @@ glm::dvec3 reachable_point(glm::dvec3 wanted, const Shell& a, const Shell& b) {
 // How far a contact may be from the shoulder: 98.5 % of the arm's length keeps the elbow bent
 // about 20 degrees, so a pair that can share the distance does, and an arm locks straight only
 // when the other cannot give more.
-double comfortable_reach(const Hand& h) {
-    const auto& p = h.pose->positions;
-    const ArmJoints& a = h.model.arm;
-    return 0.985 * (glm::length(p[a.elbow] - p[a.shoulder]) + glm::length(p[a.wrist] - p[a.elbow]));
-}
+// (The bones keep their lengths in any pose: both reaches are the arm model's.)
+double comfortable_reach(const Hand& h) { return 0.985 * (h.model.upper_length + h.model.lower_length); }
 // The closest a wrist comes to its shoulder with the elbow at its limit (plus 2 %).
-double folded_reach(const Hand& h) {
-    const auto& p = h.pose->positions;
-    const ArmJoints& a = h.model.arm;
-    double l1 = glm::length(p[a.elbow] - p[a.shoulder]), l2 = glm::length(p[a.wrist] - p[a.elbow]);
-    return 1.02 * std::sqrt(std::max(0.0, l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(kElbowMax)));
-}
+double folded_reach(const Hand& h) { return h.model.folded; }
 const glm::dvec3& shoulder_of(const Hand& h) { return h.pose->positions[h.model.arm.shoulder]; }
 
 // Reach with the body: the clavicle turns the shoulder toward `toward` by up to `shift` cm (at
@@ -487,13 +484,66 @@ struct HeldPair {
 void measure_elbow(const ArmModel& m, const Motion& motion, int f, HandsReport& r) {
     glm::dvec3 fore = motion.rotation(f, m.arm.elbow) * m.fore_axis;
     ++r.elbow_frames;
-    double bend = std::acos(std::clamp(glm::dot(fore, m.upper_axis), -1.0, 1.0));
-    r.elbow_straight += bend < 10 * kDeg;
+    static const double cos10 = std::cos(10 * kDeg), tan5 = std::tan(5 * kDeg);
+    r.elbow_straight += glm::dot(fore, m.upper_axis) > cos10;  // bent less than 10 degrees
     if (glm::length(m.hinge) < 0.5) return;
     glm::dvec3 rest = unit_or(off_axis(m.fore_axis, m.hinge), m.upper_axis);
-    double about = std::atan2(glm::dot(glm::cross(rest, fore), m.hinge), glm::dot(rest, fore));
-    r.elbow_backwards += about < -5 * kDeg;
+    // Bent by less than -5 degrees about the hinge: atan2(y, x) < -5 deg.
+    double y = glm::dot(glm::cross(rest, fore), m.hinge), x = glm::dot(rest, fore);
+    r.elbow_backwards += y < 0 && (x <= 0 || y < -tan5 * x);
     r.elbow_off_hinge += std::abs(glm::dot(fore, m.hinge)) > std::sin(45 * kDeg);
+}
+
+// The joints whose world pose ik.hands reads (the arms, the torso frame's, the targets) and
+// their ancestors, in the skeleton's order (parents first).
+struct PoseJoints {
+    std::vector<char> needed;
+    std::vector<int> order;
+    // Adds j and its ancestors; true when one was new.
+    bool add(const Skeleton& s, int j) {
+        needed.resize(s.joints.size(), 0);
+        bool added = false;
+        for (; j >= 0 && !needed[size_t(j)]; j = s.joints[size_t(j)].parent) needed[size_t(j)] = 1, added = true;
+        if (added) {
+            order.clear();
+            for (size_t k = 0; k < needed.size(); ++k)
+                if (needed[k]) order.push_back(int(k));
+        }
+        return added;
+    }
+};
+
+// Forward kinematics of frame f into `w`'s buffers, for the joints in `use` only
+// (Motion::world_pose allocates two vectors, copies the frame and does every finger and toe:
+// half of ik.hands' time on a 3-minute duet).
+void world_pose_into(const Motion& m, int f, const PoseJoints& use, WorldPose& w) {
+    const auto& joints = m.skeleton.joints;
+    w.positions.resize(joints.size());
+    w.orientations.resize(joints.size());
+    const glm::dquat* q = &m.rotation(f, 0);
+    for (int jj : use.order) {
+        size_t j = size_t(jj);
+        int p = joints[j].parent;
+        if (p < 0) {
+            w.positions[j] = joints[j].offset + m.root_positions[size_t(f)];
+            w.orientations[j] = q[j];
+        } else {
+            w.positions[j] = w.positions[size_t(p)] + w.orientations[size_t(p)] * joints[j].offset;
+            w.orientations[j] = w.orientations[size_t(p)] * q[j];
+        }
+    }
+}
+
+// After the IK changed an arm in frame f: its joints again (clavicle, shoulder, elbow, wrist),
+// from their parents in `w`.
+void refresh_arm(const Motion& m, int f, const ArmModel& a, WorldPose& w) {
+    const auto& joints = m.skeleton.joints;
+    for (int j : {a.clavicle, a.arm.shoulder, a.arm.elbow, a.arm.wrist}) {
+        if (j < 0) continue;
+        int p = joints[size_t(j)].parent;
+        w.positions[size_t(j)] = w.positions[size_t(p)] + w.orientations[size_t(p)] * joints[size_t(j)].offset;
+        w.orientations[size_t(j)] = w.orientations[size_t(p)] * m.rotation(f, j);
+    }
 }
 
 double median(std::vector<double> v) {
@@ -617,9 +667,19 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
     std::vector<double> held_wrists;
     int palms_facing = 0, contact_ok = 0;
     std::vector<HeldPair> held;
+    WorldPose pose[2];
+    PoseJoints use[2];
+    for (int i = 0; i < 4; ++i) {
+        const Hand& h = hands[i];
+        if (!h.has_model) continue;
+        const Skeleton& s = h.motion->skeleton;
+        for (int j : {h.model.arm.wrist, h.model.neck, h.model.hips}) use[i / 2].add(s, j);
+    }
+    for (int d = 0; d < 2; ++d) use[d].add(motions[d]->skeleton, 0);
     for (int f = 0; f < report.frames; ++f) {
         double t = f * leader.frame_time;
-        WorldPose pose[2] = {leader.world_pose(f), partner.world_pose(f)};  // both forward passes first
+        world_pose_into(leader, f, use[0], pose[0]);  // both forward passes first
+        world_pose_into(partner, f, use[1], pose[1]);
         bool any_active = false;
         for (int i = 0; i < 4; ++i) {
             Hand& h = hands[i];
@@ -634,8 +694,12 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
             h.weight = span ? ik_weight(*h.spans, t, o.blend) : 0.0;
             if (span) {
                 const Skeleton& other_skel = motions[1 - i / 2]->skeleton;
-                if (span != h.resolved)  // names are looked up once per span
+                if (span != h.resolved) {  // names are looked up once per span
                     h.target = resolve(span->target, span->grip, other_skel, Side(i % 2), h.leader, who[1 - i / 2]);
+                    int other = 1 - i / 2;
+                    if (h.target.joint >= 0 && use[other].add(other_skel, h.target.joint))
+                        world_pose_into(*motions[other], f, use[other], pose[other]);  // a joint not done yet
+                }
                 h.resolved = span;
                 h.active = h.weight > 0;
                 any_active |= h.active;
@@ -716,8 +780,10 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
         for (int i = 0; i < 4; ++i)
             if (hands[i].has_model) measure_elbow(hands[i].model, *hands[i].motion, f, report);
         if (!any_active || held.empty()) continue;
-        // The held figures, on the poses as they now are.
-        WorldPose a = leader.world_pose(f), b = partner.world_pose(f);
+        // The held figures, on the poses as they now are (only the arms changed).
+        for (int i = 0; i < 4; ++i)
+            if (hands[i].has_model) refresh_arm(*hands[i].motion, f, hands[i].model, pose[i / 2]);
+        const WorldPose &a = pose[0], &b = pose[1];
         ++report.held_frames;
         double closest = INFINITY;
         for (int l : {0, 1})
