@@ -219,9 +219,13 @@ function M.run(opts, log, inputs)
   end)
   r.check = r.plan:check(r.rules, r.moves)
   duet.make_dirs(out)
-  r.fl, r.fp, r.drifts = stage(log, "footplans", function()
+  r.fl, r.fp, r.drifts, r.out_of_reach = stage(log, "footplans", function()
     return M.footplans(r.plan, r.song, opts)
   end)
+  for _, w in ipairs(r.out_of_reach or {}) do  -- held hands the arms cannot bridge (issue 16)
+    log(("warning: %s (beats %d-%d) puts held hands out of reach: the dancers %.0f cm apart\n")
+      :format(w.move, w.first_beat, w.last_beat, w.distance))
+  end
   -- The chart draws the footplans' footprints: stepspace's conversion is the authoritative one
   -- (the viewer's own, for a plan alone, knows nothing of drift correction).
   -- A long plan's PNG chart comes in pages (danceplan.png, danceplan-2.png ...) with an overview

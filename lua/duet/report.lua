@@ -86,6 +86,14 @@ function M.markdown(r)
     end
     w()
   end
+  if r.out_of_reach and #r.out_of_reach > 0 then
+    w("Moves whose footprints put held hands out of reach (the dancers' centres more than 130 cm apart):")
+    w()
+    for _, d in ipairs(r.out_of_reach) do
+      w(("- %s (beats %d-%d): %.0f cm"):format(d.move, d.first_beat, d.last_beat, d.distance))
+    end
+    w()
+  end
   w("## Motion")
   w()
   w("| | leader | partner |")

@@ -1,10 +1,12 @@
 // Lua binding of duet.Footplan (one dancer's footplan) and the conversion from a danceplan.
 //
 //   stepspace.footplans(plan, song [, {distance = 70, stance_ratio = 0.5, stance_width = 20,
-//                       correct_drift = true}]) -> leader, partner, drifts
+//                       correct_drift = true, reach = 130}]) -> leader, partner, drifts, out_of_reach
 //       plan: duet.DancePlan; song: duet.Song. drifts: { {dancer=, move=, first_beat=,
 //       last_beat=, distance= (cm), degrees=, corrected=}, ... } for moves whose footprints
-//       do not return to where the move began.
+//       do not return to where the move began. out_of_reach: { {move=, first_beat=, last_beat=,
+//       distance= (cm)}, ... } for beats under hand IK whose footprints put the dancers' centres
+//       more than `reach` cm apart (held hands out of reach; duet/footplan_reach.h).
 //   stepspace.load_footplan(path) -> Footplan            (the CSV file of footplan_csv.h)
 //   fp:save(path)  fp:dancer()  fp:duration()  fp:size()
 //   fp:steps() -> { {foot="left"|"right", beat= (1-based song beat, 0 if none), move=,
@@ -12,6 +14,7 @@
 //                    f0={x=, z=, yaw=}, f1=..., sup=... (cm, radians)}, ... }
 //   fp:start() -> {left={x=, z=, yaw=}, right=...}       (the feet at time 0)
 #include "duet/footplan_convert.h"
+#include "duet/footplan_reach.h"
 #include "footplan_csv.h"
 
 #include "duet/danceplan.h"
@@ -83,17 +86,21 @@ int w_footplans(lua_State* L) {
         const auto& plan = lua::check_object<DancePlan>(L, 1);
         const auto& song = lua::check_object<Song>(L, 2);
         FootplanOptions o;
+        double reach = kHeldReach;
         if (!lua_isnoneornil(L, 3)) {
-            lua::Options opt(L, 3, "stepspace.footplans", {"distance", "stance_ratio", "stance_width", "correct_drift"});
+            lua::Options opt(L, 3, "stepspace.footplans", {"distance", "stance_ratio", "stance_width", "correct_drift", "reach"});
             o.distance = opt.number("distance", o.distance);
             o.stance_ratio = opt.number("stance_ratio", o.stance_ratio);
             o.stance_width = opt.number("stance_width", o.stance_width);
             o.correct_drift = opt.boolean("correct_drift", o.correct_drift);
+            reach = opt.number("reach", reach);
+            if (!(reach > 0 && reach < 1e6)) opt.fail("reach", "a positive distance in cm");
             if (!(o.stance_ratio > 0 && o.stance_ratio < 1)) opt.fail("stance_ratio", "a number between 0 and 1, exclusive");
             if (!(o.distance >= 0 && o.distance < 1e6)) opt.fail("distance", "a distance in cm, 0 or more");
             if (!(o.stance_width > 0 && o.stance_width < 1e4)) opt.fail("stance_width", "a positive width in cm");
         }
         FootplanResult r = make_footplans(*plan, *song, o);
+        const std::vector<ReachWarning> far = held_out_of_reach(*plan, r.footplan, reach);
         lua::push_object(L, std::make_shared<DancerFootplan>(std::move(r.footplan.leader)));
         lua::push_object(L, std::make_shared<DancerFootplan>(std::move(r.footplan.partner)));
         lua_createtable(L, int(r.drifts.size()), 0);
@@ -106,7 +113,14 @@ int w_footplans(lua_State* L) {
             lua::set_field_bool(L, "corrected", d.corrected);
             lua_rawseti(L, -2, lua_Integer(i + 1));
         }
-        return 3;
+        lua_createtable(L, int(far.size()), 0);
+        for (size_t i = 0; i < far.size(); ++i) {
+            lua_createtable(L, 0, 4);
+            lua::set_field(L, "move", far[i].move), lua::set_field(L, "distance", far[i].distance);
+            lua::set_field(L, "first_beat", far[i].first_beat), lua::set_field(L, "last_beat", far[i].last_beat);
+            lua_rawseti(L, -2, lua_Integer(i + 1));
+        }
+        return 4;
     });
 }
 
