@@ -127,6 +127,11 @@ function M.markdown(r)
     w()
     w(("Elbows (all four arms, %d arm frames): bent backwards %d frames (goal 0), off the hinge plane by more than 45° %.2f%% (goal ≤ 1%%), locked straight (> 170°) %.2f%% (goal ≤ 5%%).")
       :format(h.elbow_frames or 0, h.elbow_backwards or 0, share(h.elbow_off_hinge, h.elbow_frames), share(h.elbow_straight, h.elbow_frames)))
+    if h.near_head_frames then
+      w()
+      w(("Arms clear of the bodies (goal: no arm segment within 5 cm, except the closed hold's hand on the back and on the shoulder): within 5 cm of the other dancer's head in %.2f%% of frames, of the other's trunk in %.2f%%, a forearm of its own trunk in %.2f%%.")
+        :format(share(h.near_head_frames, h.frames), share(h.near_other_trunk_frames, h.frames), share(h.near_own_trunk_frames, h.frames)))
+    end
   end
   if r.popping then
     w()

@@ -26,6 +26,8 @@ constexpr double kElbowMax = 150 * kDeg;        // the most an elbow flexes
 constexpr double kElbowAboveLine = 0.25;        // sin of how far the elbow may rise above the shoulder-wrist line
 constexpr double kElbowInward = 0.5;            // sin of how far it may point into the chest
 constexpr double kBackDepth = 10;              // cm from the chest joint to the back's surface
+constexpr double kClearance = 5;               // cm an arm keeps from a head or a trunk (the report's measure)
+constexpr double kHeadRadius = 10, kTrunkRadius = 12;  // cm: a head ball, a trunk capsule about hips -> neck
 constexpr double kLeanFrom = 0.93;             // share of both arms' reach beyond which the clavicles lean
 constexpr double kClavicleMax = 30 * kDeg;      // the most a clavicle turns toward the partner
 constexpr double kFingerBias = 20;             // cm (joined_goals)
@@ -285,9 +287,12 @@ void hand_rotation(const ArmModel& m, const HandGoal& goal, const glm::dquat& sh
     r.has_hand = true;
 }
 
+// An angle in [-pi, pi) (std::remainder's job, at a fraction of its cost).
+double wrap_pi(double a) { return a - 2 * kPi * std::floor((a + kPi) / (2 * kPi)); }
+
 // psi moved from `from` toward `to` the short way round, by at most `step`.
 double swivel_toward(double from, double to, double step) {
-    double d = std::remainder(to - from, 2 * kPi);
+    double d = wrap_pi(to - from);
     return from + std::clamp(d, -step, step);
 }
 
@@ -327,8 +332,8 @@ ArmIK solve_hand(Hand& h, const glm::dvec3& target, const HandGoal* goal, double
         // binds, the elbow follows the animation without lag. A new hold starts from the
         // animated (= previous) elbow, or limited at once when it starts at full weight (no
         // blend to hide anything).
-        double limited = std::remainder(psi - wanted, 2 * kPi);
-        double from = continuing ? h.swivel_offset : weight >= 1 ? limited : std::remainder(previous - wanted, 2 * kPi);
+        double limited = wrap_pi(psi - wanted);
+        double from = continuing ? h.swivel_offset : weight >= 1 ? limited : wrap_pi(previous - wanted);
         double offset = swivel_toward(from, limited, kSwivelSpeed * h.motion->frame_time);
         psi = wanted + offset;
         h.swivel_offset = offset;
@@ -546,6 +551,75 @@ void refresh_arm(const Motion& m, int f, const ArmModel& a, WorldPose& w) {
     }
 }
 
+// What an arm must keep clear of: a dancer's head (a ball) and trunk (a capsule hips -> neck).
+struct Body {
+    int head = -1, neck = -1, hips = 0;
+    glm::dvec3 head_centre{0.0};  // in the head joint's frame: halfway up its end site
+};
+Body body_of(const Skeleton& s) {
+    Body b;
+    b.head = find_joint(s, JointRole::Head);
+    b.neck = find_joint(s, JointRole::Neck);
+    b.hips = std::max(0, find_joint(s, JointRole::Hips));
+    for (JointRole top : {JointRole::Chest, JointRole::Spine})  // no neck: the trunk ends lower
+        if (b.neck < 0) b.neck = find_joint(s, top);
+    if (b.neck < 0) b.neck = b.hips;
+    if (b.head >= 0 && s.joints[size_t(b.head)].has_end_site) b.head_centre = 0.5 * s.joints[size_t(b.head)].end_site;
+    return b;
+}
+
+// The closest distance between segments [p0, p1] and [q0, q1].
+double segment_distance(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& q0, const glm::dvec3& q1) {
+    glm::dvec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+    double a = glm::dot(d1, d1), e = glm::dot(d2, d2), f = glm::dot(d2, r);
+    double s = 0, t = 0;
+    if (a < 1e-12 && e < 1e-12) return glm::length(r);
+    if (a < 1e-12) {
+        t = std::clamp(f / e, 0.0, 1.0);
+    } else {
+        double c = glm::dot(d1, r);
+        if (e < 1e-12) {
+            s = std::clamp(-c / a, 0.0, 1.0);
+        } else {
+            double b = glm::dot(d1, d2), den = a * e - b * b;
+            s = den > 1e-12 ? std::clamp((b * f - c * e) / den, 0.0, 1.0) : 0.0;
+            t = (b * s + f) / e;
+            if (t < 0) t = 0, s = std::clamp(-c / a, 0.0, 1.0);
+            else if (t > 1) t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
+        }
+    }
+    return glm::length(p0 + s * d1 - (q0 + t * d2));
+}
+
+// The report's clearance figures for one frame: does an arm segment (upper arm, forearm) come
+// within kClearance of the other dancer's head or trunk, or a forearm of its own trunk? Arms
+// holding a body point (the closed hold's back and shoulder, a named target) do not count.
+void measure_clearance(const Hand (&hands)[4], const Body (&bodies)[2], const WorldPose (&pose)[2], HandsReport& r) {
+    bool head = false, other_trunk = false, own_trunk = false;
+    for (int i = 0; i < 4; ++i) {
+        const Hand& h = hands[i];
+        if (!h.has_model || (h.active && !h.target.opposite)) continue;
+        const auto& p = pose[i / 2].positions;
+        const glm::dvec3 s = p[h.model.arm.shoulder], e = p[h.model.arm.elbow], w = p[h.model.arm.wrist];
+        const Body& ob = bodies[1 - i / 2];
+        const WorldPose& o = pose[1 - i / 2];
+        const double arm = h.model.upper_length + h.model.lower_length;
+        glm::dvec3 c = ob.head >= 0 ? o.positions[ob.head] + o.orientations[ob.head] * ob.head_centre : s;
+        if (ob.head >= 0 && glm::length(c - s) < arm + kHeadRadius + kClearance) {  // else out of the arm's reach
+            double d = std::min(segment_distance(s, e, c, c), segment_distance(e, w, c, c)) - kHeadRadius;
+            head |= d < kClearance;
+        }
+        glm::dvec3 t0 = o.positions[ob.hips], t1 = o.positions[ob.neck];
+        double d = std::min(segment_distance(s, e, t0, t1), segment_distance(e, w, t0, t1)) - kTrunkRadius;
+        other_trunk |= d < kClearance;
+        const Body& mb = bodies[i / 2];
+        own_trunk |= segment_distance(e, w, p[mb.hips], p[mb.neck]) - kTrunkRadius < kClearance;
+    }
+    r.near_head_frames += head;
+    r.near_other_trunk_frames += other_trunk;
+    r.near_own_trunk_frames += own_trunk;
+}
+
 double median(std::vector<double> v) {
     if (v.empty()) return 0;
     size_t k = v.size() / 2;
@@ -676,6 +750,11 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
         for (int j : {h.model.arm.wrist, h.model.neck, h.model.hips}) use[i / 2].add(s, j);
     }
     for (int d = 0; d < 2; ++d) use[d].add(motions[d]->skeleton, 0);
+    Body bodies[2];
+    for (int d = 0; d < 2; ++d) {
+        bodies[d] = body_of(motions[d]->skeleton);
+        for (int j : {bodies[d].head, bodies[d].neck, bodies[d].hips}) use[d].add(motions[d]->skeleton, j);
+    }
     for (int f = 0; f < report.frames; ++f) {
         double t = f * leader.frame_time;
         world_pose_into(leader, f, use[0], pose[0]);  // both forward passes first
@@ -779,10 +858,11 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
         }
         for (int i = 0; i < 4; ++i)
             if (hands[i].has_model) measure_elbow(hands[i].model, *hands[i].motion, f, report);
-        if (!any_active || held.empty()) continue;
-        // The held figures, on the poses as they now are (only the arms changed).
+        // The poses as they now are (only the arms changed).
         for (int i = 0; i < 4; ++i)
             if (hands[i].has_model) refresh_arm(*hands[i].motion, f, hands[i].model, pose[i / 2]);
+        measure_clearance(hands, bodies, pose, report);
+        if (!any_active || held.empty()) continue;
         const WorldPose &a = pose[0], &b = pose[1];
         ++report.held_frames;
         double closest = INFINITY;

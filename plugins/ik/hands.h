@@ -107,6 +107,11 @@ struct HandsReport {
     int elbow_backwards = 0;       // bent the wrong way about the hinge (by more than 5 deg)
     int elbow_off_hinge = 0;       // forearm more than 45 deg off the hinge plane
     int elbow_straight = 0;        // interior angle > 170 deg
+    // Frames where an arm (not holding a body point) comes within 5 cm of the other dancer's head
+    // (a 10 cm ball) or trunk (a 12 cm capsule hips -> neck), or a forearm of its own trunk.
+    int near_head_frames = 0;
+    int near_other_trunk_frames = 0;
+    int near_own_trunk_frames = 0;
 };
 
 // Changes both motions in place. They must have the same frame time; frame f is at f * frame_time

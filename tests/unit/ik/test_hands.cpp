@@ -457,3 +457,18 @@ TEST_CASE("hands: the clavicles lean toward a partner nearly out of reach") {
     CHECK(short_of[0] > 0);
     CHECK(short_of[1] < short_of[0]);
 }
+
+// The report's clearance figures (HandsReport::near_*): apart, no arm comes near the other body;
+// with the partner standing in front of the leader's right arm, it swings through her trunk.
+TEST_CASE("hands: arms near the other dancer's head or trunk are counted") {
+    Motion l = dancer(false, 120), p = dancer(true, 120);
+    PlanKeys none;
+    HandsReport apart = join_hands(l, p, none, HandsOptions{});
+    CHECK(apart.frames == 120);
+    CHECK(apart.near_head_frames == 0);
+    CHECK(apart.near_other_trunk_frames == 0);
+    for (auto& r : p.root_positions) r.x = 25, r.z = 18;  // her trunk in front of his right arm
+    HandsReport close = join_hands(l, p, none, HandsOptions{});
+    CHECK(close.near_other_trunk_frames > 60);
+    CHECK(close.near_other_trunk_frames <= 120);
+}
