@@ -132,6 +132,11 @@ function M.markdown(r)
       w(("Arms clear of the bodies (goal: no arm segment within 5 cm, except the closed hold's hand on the back and on the shoulder): within 5 cm of the other dancer's head in %.2f%% of frames, of the other's trunk in %.2f%%, a forearm of its own trunk in %.2f%%.")
         :format(share(h.near_head_frames, h.frames), share(h.near_other_trunk_frames, h.frames), share(h.near_own_trunk_frames, h.frames)))
     end
+    if h.turn_held_pairs then
+      w()
+      w(("Turns under the arm: %d held pairs while a dancer turns; the held hands above the turner's head in %.1f%% of them.")
+        :format(h.turn_held_pairs, share(h.turn_over_head, h.turn_held_pairs)))
+    end
   end
   if r.popping then
     w()

@@ -28,6 +28,8 @@ constexpr double kElbowInward = 0.5;            // sin of how far it may point i
 constexpr double kBackDepth = 10;              // cm from the chest joint to the back's surface
 constexpr double kClearance = 5;               // cm an arm keeps from a head or a trunk (the report's measure)
 constexpr double kHeadRadius = 10, kTrunkRadius = 12;  // cm: a head ball, a trunk capsule about hips -> neck
+constexpr double kTurnWindow = 0.5;            // s: the heading change that says "turning" is taken over this
+constexpr double kTurnFrom = 60 * kDeg;         // heading change over the window where a turn starts to count
 constexpr double kLeanFrom = 0.93;             // share of both arms' reach beyond which the clavicles lean
 constexpr double kClavicleMax = 30 * kDeg;      // the most a clavicle turns toward the partner
 constexpr double kFingerBias = 20;             // cm (joined_goals)
@@ -483,6 +485,7 @@ void blend_into(Hand& h, int f, const ArmIK& ik, double weight, HandsReport& rep
 struct HeldPair {
     int leader_hand, partner_hand;  // indices into hands[]
     double along[2];                // the contact's place along each hand
+    Grip grip;
 };
 
 // The report's elbow figures for one arm in frame f, from its local rotations.
@@ -549,6 +552,34 @@ void refresh_arm(const Motion& m, int f, const ArmModel& a, WorldPose& w) {
         w.positions[size_t(j)] = w.positions[size_t(p)] + w.orientations[size_t(p)] * joints[size_t(j)].offset;
         w.orientations[size_t(j)] = w.orientations[size_t(p)] * m.rotation(f, j);
     }
+}
+
+// How much a dancer is turning at each frame, in [0, 1]: its hips' heading change over the
+// kTurnWindow around the frame, from kTurnFrom (0) to twice that (1), smoothly.
+std::vector<double> turn_weights(const Motion& m) {
+    const int n = m.frames();
+    std::vector<double> heading(size_t(std::max(n, 0)));
+    double unwrapped = 0, last = 0;
+    // One axis of the hips for the whole motion: the more level one in the first frame.
+    glm::dvec3 axis(1, 0, 0);
+    if (n > 0) {
+        glm::dvec3 x = m.rotation(0, 0) * glm::dvec3(1, 0, 0), z = m.rotation(0, 0) * glm::dvec3(0, 0, 1);
+        if (std::hypot(z.x, z.z) > std::hypot(x.x, x.z)) axis = {0, 0, 1};
+    }
+    for (int f = 0; f < n; ++f) {
+        glm::dvec3 d = m.rotation(f, 0) * axis;
+        double yaw = std::atan2(-d.z, d.x);
+        unwrapped = f == 0 ? yaw : unwrapped + wrap_pi(yaw - last);
+        last = yaw;
+        heading[size_t(f)] = unwrapped;
+    }
+    std::vector<double> w(heading.size(), 0.0);
+    const int k = std::max(1, int(std::lround(kTurnWindow / 2 / m.frame_time)));
+    for (int f = 0; f < n; ++f) {
+        double change = std::abs(heading[size_t(std::min(n - 1, f + k))] - heading[size_t(std::max(0, f - k))]);
+        w[size_t(f)] = smoothstep((change - kTurnFrom) / kTurnFrom);
+    }
+    return w;
 }
 
 // What an arm must keep clear of: a dancer's head (a ball) and trunk (a capsule hips -> neck).
@@ -755,6 +786,7 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
         bodies[d] = body_of(motions[d]->skeleton);
         for (int j : {bodies[d].head, bodies[d].neck, bodies[d].hips}) use[d].add(motions[d]->skeleton, j);
     }
+    std::vector<double> turning[2] = {turn_weights(leader), turn_weights(partner)};
     for (int f = 0; f < report.frames; ++f) {
         double t = f * leader.frame_time;
         world_pose_into(leader, f, use[0], pose[0]);  // both forward passes first
@@ -854,7 +886,7 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
             if (leaned[1]) ip.clavicle = clavicle[1], ip.has_clavicle = true;
             blend_into(hl, f, il, w, report);
             blend_into(hp, f, ip, w, report);
-            if (w >= 1) held.push_back({int(&hl - hands), int(&hp - hands), {goal[0].along, goal[1].along}});
+            if (w >= 1) held.push_back({int(&hl - hands), int(&hp - hands), {goal[0].along, goal[1].along}, grip});
         }
         for (int i = 0; i < 4; ++i)
             if (hands[i].has_model) measure_elbow(hands[i].model, *hands[i].motion, f, report);
@@ -883,6 +915,15 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
             palms_facing += facing_angle >= 150 * kDeg;
             contact_ok += gap <= 2.0;
             report.worst_joined_gap = std::max(report.worst_joined_gap, gap);
+            // In a turn: are the held hands above the turner's head?
+            int turner = turning[0][size_t(f)] >= turning[1][size_t(f)] ? 0 : 1;
+            const Body& tb = bodies[turner];
+            if (hp.grip != Grip::Closed && turning[turner][size_t(f)] >= 1 && tb.head >= 0) {
+                const WorldPose& tp = pose[turner];
+                double top = (tp.positions[tb.head] + tp.orientations[tb.head] * tb.head_centre).y + kHeadRadius;
+                ++report.turn_held_pairs;
+                report.turn_over_head += 0.5 * (palm_l.y + palm_p.y) > top;
+            }
         }
     }
     report.held_wrist_median = median(std::move(held_wrists));

@@ -112,6 +112,11 @@ struct HandsReport {
     int near_head_frames = 0;
     int near_other_trunk_frames = 0;
     int near_own_trunk_frames = 0;
+    // Held pairs (not the closed hold) while a dancer turns (its hips' heading changes by 120
+    // degrees or more within half a second), and how many hold their hands above the turner's
+    // head (turns under the arm, issue 16 item 5: measured, not yet made).
+    int turn_held_pairs = 0;
+    int turn_over_head = 0;
 };
 
 // Changes both motions in place. They must have the same frame time; frame f is at f * frame_time

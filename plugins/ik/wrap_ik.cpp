@@ -227,7 +227,7 @@ int w_hands(lua_State* L) {
         HandsReport r = join_hands(*leader, *partner, keys, opt);
         o.push("leader");  // the very objects passed in, changed in place
         o.push("partner");
-        lua_createtable(L, 0, 17);
+        lua_createtable(L, 0, 19);
         lua::set_field(L, "frames", r.frames);
         lua::set_field(L, "solved_arms", r.solved_arms);
         lua::set_field(L, "short_of_target", r.short_of_target);
@@ -244,6 +244,8 @@ int w_hands(lua_State* L) {
         lua::set_field(L, "near_head_frames", r.near_head_frames);
         lua::set_field(L, "near_other_trunk_frames", r.near_other_trunk_frames);
         lua::set_field(L, "near_own_trunk_frames", r.near_own_trunk_frames);
+        lua::set_field(L, "turn_held_pairs", r.turn_held_pairs);
+        lua::set_field(L, "turn_over_head", r.turn_over_head);
         return 3;
     });
 }
