@@ -227,11 +227,25 @@ int w_hands(lua_State* L) {
         HandsReport r = join_hands(*leader, *partner, keys, opt);
         o.push("leader");  // the very objects passed in, changed in place
         o.push("partner");
-        lua_createtable(L, 0, 4);
+        lua_createtable(L, 0, 19);
         lua::set_field(L, "frames", r.frames);
         lua::set_field(L, "solved_arms", r.solved_arms);
         lua::set_field(L, "short_of_target", r.short_of_target);
         lua::set_field(L, "worst_joined_gap", r.worst_joined_gap);
+        lua::set_field(L, "held_frames", r.held_frames);
+        lua::set_field(L, "held_wrist_median", r.held_wrist_median);
+        lua::set_field(L, "held_pairs", r.held_pairs);
+        lua::set_field(L, "palms_facing", r.palms_facing);
+        lua::set_field(L, "contact_within_2cm", r.contact_within_2cm);
+        lua::set_field(L, "elbow_frames", r.elbow_frames);
+        lua::set_field(L, "elbow_backwards", r.elbow_backwards);
+        lua::set_field(L, "elbow_off_hinge", r.elbow_off_hinge);
+        lua::set_field(L, "elbow_straight", r.elbow_straight);
+        lua::set_field(L, "near_head_frames", r.near_head_frames);
+        lua::set_field(L, "near_other_trunk_frames", r.near_other_trunk_frames);
+        lua::set_field(L, "near_own_trunk_frames", r.near_own_trunk_frames);
+        lua::set_field(L, "turn_held_pairs", r.turn_held_pairs);
+        lua::set_field(L, "turn_over_head", r.turn_over_head);
         return 3;
     });
 }
