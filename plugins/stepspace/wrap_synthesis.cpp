@@ -1,9 +1,11 @@
 // Lua binding of synthesis and evaluation.
 //
 //   stepspace.synthesize(footplan, db [, {fps = 60, seed = 0, role = "leader"|"partner",
-//                        candidates = 8, continuity = 0.3, variety = 0.05, timing_weight = 0.5,
-//                        fit_weight = 0.25, max_stretch = 2.5, min_clearance = 4}])
-//       -> Motion, report     report: {role=, steps=, max_miss= (cm), max_drop= (cm),
+//                        candidates = 8, continuity = 0.3, variety = 0.05, timing_weight = 2,
+//                        fit_weight = 0.25, max_stretch = 2.5, max_squeeze = 1, min_clearance = 4, repetition = 0.5,
+//                        blend_time = 0.6}])
+//       -> Motion, report     report: {role=, steps=, max_miss= (cm), max_drop= (cm), plants=,
+//                                      ik_correction_mean_cm=, ik_correction_max_cm= (leg_plant.h),
 //                                      clips = {path per step}, distance = mean query distance}
 //   stepspace.evaluate{leader = Motion, partner = Motion, footplans = {fl, fp}, song = Song}
 //       -> {leader = {...}, partner = {...}, couple = {...}}   (evaluate.h; figures that could
@@ -71,7 +73,7 @@ int w_synthesize(lua_State* L) {
         SynthesisOptions so;
         if (!lua_isnoneornil(L, 3)) {
             lua::Options o(L, 3, "stepspace.synthesize", {"fps", "seed", "role", "candidates", "continuity", "variety", "timing_weight",
-                                                          "fit_weight", "max_stretch", "min_clearance"});
+                                                          "fit_weight", "max_stretch", "min_clearance", "repetition", "blend_time", "max_squeeze"});
             so.fps = o.number("fps", so.fps);
             if (!(so.fps > 0 && so.fps <= 1000)) o.fail("fps", "frames per second in (0, 1000]");
             const long long seed = o.integer("seed", 0);
@@ -87,7 +89,12 @@ int w_synthesize(lua_State* L) {
             so.fit_weight = o.number("fit_weight", so.fit_weight);
             so.max_stretch = o.number("max_stretch", so.max_stretch);
             so.min_clearance = o.number("min_clearance", so.min_clearance);
-            for (const char* key : {"continuity", "variety", "timing_weight", "fit_weight", "min_clearance"})
+            so.repetition = o.number("repetition", so.repetition);
+            so.max_squeeze = o.number("max_squeeze", so.max_squeeze);
+            if (!(so.max_squeeze >= 1)) o.fail("max_squeeze", "a number, 1 or more");
+            so.blend_time = o.number("blend_time", so.blend_time);
+            if (!(so.blend_time >= 0 && so.blend_time <= 5)) o.fail("blend_time", "seconds from 0 to 5");
+            for (const char* key : {"continuity", "variety", "timing_weight", "fit_weight", "min_clearance", "repetition"})
                 if (!(o.number(key, 0) >= 0)) o.fail(key, "a number, 0 or more");
             if (!(so.max_stretch >= 1)) o.fail("max_stretch", "a number, 1 or more");
         }
@@ -99,6 +106,9 @@ int w_synthesize(lua_State* L) {
         lua::set_field(L, "steps", int(report.chosen.size()));
         lua::set_field(L, "max_miss", report.plant.max_miss);
         lua::set_field(L, "max_drop", report.plant.max_drop);
+        lua::set_field(L, "plants", report.plant.plants);
+        lua::set_field(L, "ik_correction_mean_cm", report.plant.correction_mean_cm);
+        lua::set_field(L, "ik_correction_max_cm", report.plant.correction_max_cm);
         double sum = 0;
         lua_createtable(L, int(report.chosen.size()), 0);
         for (size_t i = 0; i < report.chosen.size(); ++i) {

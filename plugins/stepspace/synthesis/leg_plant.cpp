@@ -14,6 +14,7 @@ namespace duet::stepspace {
 namespace {
 
 const glm::dvec3 kUp(0, 1, 0);
+constexpr double kShiftSmoothing = 0.15;  // s: radius of the root shift's box average (twice)
 
 // One leg in one frame, from forward kinematics of the blended motion.
 struct LegFrame {
@@ -143,6 +144,22 @@ std::vector<double> smooth_upper(const std::vector<double>& v, int r) {
     return dil;
 }
 
+// A box average of radius r, twice (ends held): a cheap low-pass of about r / 1.2 frames' sigma.
+template <class T> std::vector<T> box_twice(std::vector<T> v, int r) {
+    const int n = int(v.size());
+    std::vector<T> tmp(v.size());
+    for (int pass = 0; pass < 2; ++pass) {
+        T sum = T(0.0);
+        for (int g = -r; g <= r; ++g) sum += v[size_t(std::clamp(g, 0, n - 1))];
+        for (int f = 0; f < n; ++f) {
+            tmp[size_t(f)] = sum / double(2 * r + 1);
+            sum += v[size_t(std::clamp(f + r + 1, 0, n - 1))] - v[size_t(std::clamp(f - r, 0, n - 1))];
+        }
+        v.swap(tmp);
+    }
+    return v;
+}
+
 } // namespace
 
 PlantReport plant_feet(Motion& m, const DancerFootplan& plan, const PlantOptions& o) {
@@ -181,13 +198,24 @@ PlantReport plant_feet(Motion& m, const DancerFootplan& plan, const PlantOptions
     std::nth_element(lows.begin(), lows.begin() + std::ptrdiff_t(lows.size() / 50), lows.end());
     const double ground = lows[lows.size() / 50];
 
-    // 2. Where the feet must be.
+    // 2. Where the feet must be, and how far that is from where the motion has them.
     FootTarget target[2];
+    double correction_sum = 0;
     for (int s = 0; s < 2; ++s) {
         std::vector<Plant> plants = plants_of(plan, Foot(s), (n - 1) * dt);
         hold_poses(plants, leg[s], toe_offset[s], ground, dt);
         target[s] = foot_targets(leg[s], plants, toe_offset[s], ground, o.min_clearance, dt);
+        for (const Plant& p : plants) {
+            const int a = std::max(0, int(std::ceil(p.from / dt - 1e-9))), b = std::min(n - 1, int(std::floor(p.to / dt + 1e-9)));
+            if (b < a) continue;
+            double worst = 0;
+            for (int f = a; f <= b; ++f) worst = std::max(worst, glm::length(p.ankle - leg[s][size_t(f)].ankle));
+            ++report.plants;
+            correction_sum += worst;
+            report.correction_max_cm = std::max(report.correction_max_cm, worst);
+        }
     }
+    if (report.plants > 0) report.correction_mean_cm = correction_sum / report.plants;
 
     // 3. The root follows the feet's mean horizontal correction, and drops where a leg cannot reach.
     std::vector<glm::dvec2> shift(static_cast<size_t>(n));
@@ -215,6 +243,10 @@ PlantReport plant_feet(Motion& m, const DancerFootplan& plan, const PlantOptions
         }
     }
     drop = smooth_upper(drop, std::max(1, int(std::lround(0.12 / dt))));
+    // The shift follows the corrections low-passed: a swing whose example lands 20 cm off its
+    // footprint changes the mean correction by 10 cm within the swing's tenth of a second, a
+    // lurch of the pelvis (2000 cm/s²); the legs absorb the difference.
+    shift = box_twice(shift, std::max(1, int(std::lround(kShiftSmoothing / dt))));
 
     // 4. Two-bone IK per leg and frame.
     const size_t nj = size_t(m.joints());

@@ -29,6 +29,12 @@ namespace duet::stepspace {
 struct PlantReport {
     double max_miss = 0;     // cm: the largest distance between a solved ankle and its target
     double max_drop = 0;     // cm: the most the root was lowered for reach
+    // How far leg IK had to move each planted foot: per plant (a foot held still between a
+    // touch-down and its next lift-off), the largest distance over its frames between the
+    // blended motion's ankle and the held one; the mean and the largest over all plants. A
+    // placement of 0.000 cm says the IK hit its target, this says how far it had to pull.
+    int plants = 0;
+    double correction_mean_cm = 0, correction_max_cm = 0;
 };
 
 struct PlantOptions {

@@ -35,10 +35,34 @@ Rigid2D align_step(const FootPlacement& ex_sup, const FootPlacement& ex_f0, cons
 constexpr double kHeadingArm = 20;
 
 // The example time for plan time `t`. Both time lines are the step's four events: start,
-// lift-off, touch-down, end (seconds, non-decreasing). Segments map linearly, so lift-off and
-// touch-down land exactly on the planned times. A stance more than `max_stretch` times longer
-// than the example's is not slowed down beyond that: the example holds its first (stance
-// before) or last (stance after) frame for the excess. Outside [start, end] the ends are held.
+// lift-off, touch-down, end (seconds, non-decreasing); lift-off and touch-down land exactly on
+// the planned times. Between the events the map is a monotone cubic (Fritsch-Carlson, PCHIP
+// slopes), so the example's playback rate changes smoothly: a piecewise-linear map would jump
+// in rate at lift-off and touch-down, and every joint's velocity with it (the acceleration
+// spikes issue 15 measured at plants and lifts). At a touch-down the rate is the harmonic mean
+// of the swing's and the stance's, so a swing squeezed into a short plan slows down before it
+// lands instead of hitting the floor at the squeezed speed. A stance more than `max_stretch`
+// times longer than the example's is not slowed down beyond that: the example holds its first
+// (stance before) or last (stance after) frame for the excess. A stance more than `max_squeeze`
+// times shorter than the example's is not sped up beyond that either: the example's stance is
+// trimmed at its far end (the start of its stance before, the end of its stance after), because
+// squeezing time by r multiplies every acceleration by r² (the CMU stances, played into a
+// plan's half-beat double support at 3x, lurched at 8x their real acceleration). Outside
+// [start, end] the ends are held (`at`) or continued at the end rates (`extrapolated`, for
+// inertialized blending).
+class TimeWarp {
+public:
+    TimeWarp() = default;
+    TimeWarp(const double plan[4], const double example[4], double max_stretch, double max_squeeze = 1e9);
+    double at(double t) const;
+    double extrapolated(double t) const;
+    double rate(double t) const;  // d(example time)/d(plan time)
+
+private:
+    std::vector<double> p_, e_, m_;  // knots (plan, example times) and slopes
+};
+
+// TimeWarp(plan, example, max_stretch).at(t).
 double warp_time(const double plan[4], const double example[4], double t, double max_stretch);
 
 } // namespace duet::stepspace

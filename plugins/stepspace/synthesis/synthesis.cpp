@@ -107,6 +107,7 @@ private:
     void choose(SynthesisReport& report) {
         Random rng(o_.seed);
         LocalPose prev_pose, pose;
+        std::vector<int> uses(db_.steps().size(), 0);
         for (size_t i = 0; i < steps_.size(); ++i) {
             const Footstep& fs = steps_[i];
             std::vector<StepMatch> near = nearest(params_of(fs), fs.foot);
@@ -116,6 +117,7 @@ private:
             if (i == 0) {
                 skeleton_ = &db_.motion(db_.steps()[size_t(near.front().step)].clip)->skeleton;
                 report.chosen.push_back({near.front().step, near.front().distance, 0});
+                ++uses[size_t(near.front().step)];
             } else {
                 std::vector<double> cost(near.size()), mismatch(near.size());
                 double best = 1e300;
@@ -123,7 +125,9 @@ private:
                     const Step& s = db_.steps()[size_t(near[c].step)];
                     clip(s.clip).sample(0.5 * (s.start + s.lift_off) * clip_dt(s), s.mirrored, pose);
                     mismatch[c] = pose_mismatch(prev_pose, pose);
-                    cost[c] = near[c].distance + o_.continuity * mismatch[c];
+                    // Each earlier use of the same example costs `repetition`: a step played again is
+                    // a copied snippet (issue 15 counts them), so an unused near neighbour wins.
+                    cost[c] = near[c].distance + o_.continuity * mismatch[c] + o_.repetition * uses[size_t(near[c].step)];
                     best = std::min(best, cost[c]);
                 }
                 std::vector<size_t> pool;
@@ -131,6 +135,7 @@ private:
                     if (cost[c] <= best * (1 + o_.variety) + 1e-12) pool.push_back(c);
                 const size_t pick = pool.size() > 1 ? pool[rng.below(uint32_t(pool.size()))] : pool.front();
                 report.chosen.push_back({near[pick].step, near[pick].distance, mismatch[pick]});
+                ++uses[size_t(near[pick].step)];
             }
             const Step& s = db_.steps()[size_t(report.chosen.back().step)];
             clip(s.clip).sample(0.5 * (s.touch_down + s.end) * clip_dt(s), s.mirrored, prev_pose);
@@ -142,6 +147,8 @@ private:
         const Step* example;
         Rigid2D align;
         double plan_times[4], example_times[4];
+        TimeWarp warp;
+        double switch_time = 0;  // plan time from which this step is played (inertialized blending)
     };
 
     Fitted fit(size_t i, const ChosenStep& chosen) {
@@ -159,41 +166,98 @@ private:
         const double e[4] = {s.start * dt, s.lift_off * dt, touch * dt, s.end * dt};
         std::copy(p, p + 4, f.plan_times);
         std::copy(e, e + 4, f.example_times);
+        f.warp = TimeWarp(p, e, o_.max_stretch, o_.max_squeeze);
         return f;
     }
 
-    // The aligned pose of a fitted step at plan time t.
-    void pose_at(const Fitted& f, double t, LocalPose& out) {
+    // The aligned pose of a fitted step at plan time t (before its start: the example's own
+    // frames before it, played at the warp's first rate, for the blend's velocity).
+    void pose_at(const Fitted& f, double t, LocalPose& out, bool extrapolate = false) {
         const Step& s = *f.example;
-        clip(s.clip).sample(warp_time(f.plan_times, f.example_times, t, o_.max_stretch), s.mirrored, out);
+        clip(s.clip).sample(extrapolate ? f.warp.extrapolated(t) : f.warp.at(t), s.mirrored, out);
         const glm::dvec3 offset = skeleton_->joints[0].offset;
         out.root = f.align.apply(out.root + offset) - offset;
         out.rotations[0] = f.align.rotation() * out.rotations[0];
     }
 
+    // The inertialized switch from what was played to a new step (Bollo, "Inertialization",
+    // GDC 2018): at the switch the offset between the output and the new step, and its velocity,
+    // are taken; the offset then decays to nothing over `blend_time` with a quintic of zero
+    // acceleration at both ends and zero velocity at the end. The output keeps its position and
+    // velocity through the switch, and the acceleration stays what the examples have plus
+    // offset / blend_time² terms: no crossfade over a short double support, whose smoothstep
+    // squeezes the two examples' difference into a tenth of a second (the lurches at example
+    // transitions). Root position in world cm (offset and velocity), joint rotations as rotation
+    // vectors of output * inverse(new), left-multiplied back (offset only: the joints' velocity
+    // offsets, carried on by the quintic, overshot and leaned the built-in trunk by 22 degrees
+    // where the examples lean 10; without them the lean stays within 13).
+    struct Offset {
+        double t0 = 0;
+        bool on = false;
+        glm::dvec3 x0{0.0}, v0{0.0};
+        std::vector<glm::dvec3> rx0;
+    };
+
+    static glm::dvec3 rotation_vector(glm::dquat q) {
+        if (q.w < 0) q = -q;
+        const glm::dvec3 v(q.x, q.y, q.z);
+        const double s = glm::length(v);
+        if (s < 1e-12) return 2.0 * v;
+        return v * (2 * std::atan2(s, q.w) / s);
+    }
+    static glm::dquat from_rotation_vector(const glm::dvec3& r) {
+        const double a = glm::length(r);
+        if (a < 1e-12) return glm::normalize(glm::dquat(1, 0.5 * r.x, 0.5 * r.y, 0.5 * r.z));
+        const glm::dvec3 v = r * (std::sin(0.5 * a) / a);
+        return glm::dquat(std::cos(0.5 * a), v.x, v.y, v.z);
+    }
+
+    // Starts the offset at frame f - 1 (the last one played) against step `fi` sampled there.
+    void start_offset(const Motion& out, int f, const Fitted& fi, Offset& off) {
+        const size_t nj = size_t(out.joints());
+        const double dt = out.frame_time;
+        off.on = true;
+        off.t0 = (f - 1) * dt;
+        off.rx0.assign(nj, glm::dvec3(0.0));
+        pose_at(fi, off.t0, n1_, true);
+        off.x0 = out.root_positions[size_t(f - 1)] - n1_.root;
+        for (size_t j = 0; j < nj; ++j) off.rx0[j] = rotation_vector(out.rotations[size_t(f - 1) * nj + j] * glm::inverse(n1_.rotations[j]));
+        off.v0 = glm::dvec3(0.0);
+        if (f < 2) return;
+        pose_at(fi, off.t0 - dt, n2_, true);
+        off.v0 = ((out.root_positions[size_t(f - 1)] - out.root_positions[size_t(f - 2)]) - (n1_.root - n2_.root)) / dt;
+    }
+
+    // Adds the decayed offset at time t to pose a.
+    void apply_offset(const Offset& off, double t, LocalPose& a) const {
+        const double T = o_.blend_time, tau = t - off.t0;
+        if (!off.on || !(T > 0) || tau >= T) return;
+        const double u = tau / T, u3 = u * u * u, u4 = u3 * u, u5 = u4 * u;
+        const double kx = 1 - 10 * u3 + 15 * u4 - 6 * u5, kv = T * (u - 6 * u3 + 8 * u4 - 3 * u5);
+        a.root += kx * off.x0 + kv * off.v0;
+        for (size_t j = 0; j < a.rotations.size(); ++j)
+            a.rotations[j] = glm::normalize(from_rotation_vector(kx * off.rx0[j]) * a.rotations[j]);
+    }
+
     void render(Motion& out, const SynthesisReport& report) {
         std::vector<Fitted> fitted;
         for (size_t i = 0; i < steps_.size(); ++i) fitted.push_back(fit(i, report.chosen[i]));
+        // A step takes over in the middle of the double support it shares with the previous one.
+        for (size_t i = 1; i < fitted.size(); ++i) {
+            const double from = fitted[i].plan_times[0], to = std::max(from, fitted[i - 1].plan_times[3]);
+            fitted[i].switch_time = 0.5 * (from + to);
+        }
         const size_t nj = size_t(out.joints());
-        LocalPose a, b;
+        LocalPose a;
+        Offset off;
         size_t i = 0;
         for (int f = 0; f < out.frames(); ++f) {
             const double t = f * out.frame_time;
-            // The latest step already started (the first one before any has).
-            while (i + 1 < fitted.size() && fitted[i + 1].plan_times[0] <= t) ++i;
+            bool switched = false;
+            while (i + 1 < fitted.size() && fitted[i + 1].switch_time <= t) ++i, switched = true;
+            if (switched && f > 0) start_offset(out, f, fitted[i], off);
             pose_at(fitted[i], t, a);
-            // Still inside the previous step's stance after touch-down: crossfade from it.
-            if (i > 0 && t < fitted[i - 1].plan_times[3]) {
-                const double from = fitted[i].plan_times[0], to = fitted[i - 1].plan_times[3];
-                const double w = smoothstep((t - from) / (to - from));
-                pose_at(fitted[i - 1], t, b);
-                a.root = glm::mix(b.root, a.root, w);
-                for (size_t j = 0; j < nj; ++j) {
-                    glm::dquat q = a.rotations[j];
-                    if (glm::dot(b.rotations[j], q) < 0) q = -q;
-                    a.rotations[j] = glm::normalize(glm::slerp(b.rotations[j], q, w));
-                }
-            }
+            apply_offset(off, t, a);
             out.root_positions[size_t(f)] = a.root;
             std::copy(a.rotations.begin(), a.rotations.end(), out.rotations.begin() + std::ptrdiff_t(size_t(f) * nj));
         }
@@ -207,6 +271,7 @@ private:
     std::vector<Footstep> steps_;
     const Skeleton* skeleton_ = nullptr;
     std::map<int, std::unique_ptr<ExampleClip>> clips_;
+    LocalPose n1_, n2_;  // scratch poses of the blend
 };
 
 } // namespace
@@ -215,8 +280,11 @@ Motion synthesize(const DancerFootplan& plan, const StepDatabase& db, const Synt
     if (!(o.fps > 0 && o.fps <= 1000)) throw Error("synthesize: fps " + std::to_string(o.fps) + " (expected 0 < fps <= 1000)");
     if (o.candidates < 1) throw Error("synthesize: candidates " + std::to_string(o.candidates) + " (expected 1 or more)");
     if (!(o.max_stretch >= 1)) throw Error("synthesize: max_stretch " + std::to_string(o.max_stretch) + " (expected 1 or more)");
-    if (!(o.continuity >= 0) || !(o.variety >= 0) || !(o.timing_weight >= 0) || !(o.fit_weight >= 0) || !(o.min_clearance >= 0))
-        throw Error("synthesize: continuity, variety, timing_weight, fit_weight and min_clearance must be 0 or more");
+    if (!(o.max_squeeze >= 1)) throw Error("synthesize: max_squeeze " + std::to_string(o.max_squeeze) + " (expected 1 or more)");
+    if (!(o.continuity >= 0) || !(o.variety >= 0) || !(o.timing_weight >= 0) || !(o.fit_weight >= 0) || !(o.min_clearance >= 0) ||
+        !(o.repetition >= 0) || !(o.blend_time >= 0 && o.blend_time <= 5))
+        throw Error("synthesize: continuity, variety, timing_weight, fit_weight, min_clearance and repetition must be 0 or more, "
+                    "blend_time 0 to 5 s");
     if (db.size() == 0) throw Error("synthesize: the step database is empty (expected example steps)");
     if (!(plan.duration >= 0) || plan.duration > 24 * 3600)
         throw Error("synthesize: footplan duration " + std::to_string(plan.duration) + " s (expected 0 to 24 hours)");

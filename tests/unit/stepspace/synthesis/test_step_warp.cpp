@@ -41,24 +41,59 @@ TEST_CASE("aligning on the support footprint puts it exactly on the planned one"
     CHECK(std::abs(wrap_angle(got.yaw)) < 1e-9);
 }
 
-TEST_CASE("time warp: the four events map exactly, segments linearly, long stances are held") {
+TEST_CASE("time warp: the four events map exactly, the rate never jumps, long stances are held") {
     const double plan[4] = {1.0, 1.5, 1.75, 2.0}, ex[4] = {0.2, 0.4, 0.6, 0.8};
     for (int i = 0; i < 4; ++i) CHECK(warp_time(plan, ex, plan[i], 10) == doctest::Approx(ex[i]));
-    CHECK(warp_time(plan, ex, 1.625, 10) == doctest::Approx(0.5));
     CHECK(warp_time(plan, ex, 0.0, 10) == doctest::Approx(0.2));
     CHECK(warp_time(plan, ex, 9.0, 10) == doctest::Approx(0.8));
+    // Inside the swing, between the linear map's value and the events'.
+    const double mid = warp_time(plan, ex, 1.625, 10);
+    CHECK(mid > 0.4);
+    CHECK(mid < 0.6);
     // Stance before 0.5 s on a 0.2 s example with a stretch limit of 1.5: 0.2 s of holding first.
     CHECK(warp_time(plan, ex, 1.1, 1.5) == doctest::Approx(0.2));
     CHECK(warp_time(plan, ex, 1.2, 1.5) == doctest::Approx(0.2));
-    CHECK(warp_time(plan, ex, 1.35, 1.5) == doctest::Approx(0.3));
     CHECK(warp_time(plan, ex, 1.5, 1.5) == doctest::Approx(0.4));
-    // Monotonic everywhere.
+    // Monotonic everywhere, and the rate continuous: at lift-off and touch-down the rate from the
+    // left equals the rate from the right (a piecewise-linear map jumps there: 0.4 -> 0.8 -> 0.8).
+    const TimeWarp w(plan, ex, 1.5);
     double last = -1;
-    for (double t = 0.9; t < 2.1; t += 0.01) {
-        const double e = warp_time(plan, ex, t, 1.5);
+    for (double t = 0.9; t < 2.1; t += 0.001) {
+        const double e = w.at(t);
         CHECK(e >= last - 1e-12);
         last = e;
     }
+    for (double knot : {1.5, 1.75}) {
+        const double h = 1e-6;
+        const double left = (w.at(knot) - w.at(knot - h)) / h, right = (w.at(knot + h) - w.at(knot)) / h;
+        INFO("knot " << knot);
+        CHECK(left == doctest::Approx(right).epsilon(1e-3));
+        CHECK(w.rate(knot) == doctest::Approx(right).epsilon(1e-3));
+    }
+    // At the touch-down the rate lies between the swing's (0.8) and the stance's (0.8 here, the
+    // stance after 0.25 s for 0.2 s): a harmonic mean.
+    CHECK(w.rate(1.75) == doctest::Approx(0.8));
+}
+
+TEST_CASE("time warp: a warped example's touch-down lands on the plan's, a squeezed stance is trimmed") {
+    // A plan with short stances (a half-beat double support) and an example with long ones.
+    const double plan[4] = {10.0, 10.2, 10.5, 10.7}, ex[4] = {1.0, 1.8, 2.1, 2.9};
+    const TimeWarp w(plan, ex, 2.5, 1.0);
+    CHECK(w.at(10.5) == doctest::Approx(2.1));  // the example's touch-down on the plan's
+    CHECK(w.at(10.2) == doctest::Approx(1.8));  // and its lift-off
+    // Played at most at real time: the stance before starts 0.2 s before the lift-off, the stance
+    // after ends 0.2 s after the touch-down, instead of racing through 0.8 s in 0.2 s.
+    CHECK(w.at(10.0) == doctest::Approx(1.6));
+    CHECK(w.at(10.7) == doctest::Approx(2.3));
+    for (double t = 10.0; t < 10.2; t += 0.01) CHECK(w.rate(t) <= 1.0 + 1e-9);
+    for (double t = 10.5; t < 10.7; t += 0.01) CHECK(w.rate(t) <= 1.0 + 1e-9);
+    // Without the limit the stances race (the old behaviour).
+    const TimeWarp racing(plan, ex, 2.5);
+    CHECK(racing.at(10.0) == doctest::Approx(1.0));
+    CHECK(racing.rate(10.05) > 2);
+    // Extrapolated before the start at the first rate (the blend samples the frames before).
+    CHECK(w.extrapolated(9.9) == doctest::Approx(1.6 - 0.1 * w.rate(10.0)));
+    CHECK(w.extrapolated(9.9) < w.at(10.0));
 }
 
 TEST_CASE("mirror names and a mirrored clip's feet") {

@@ -1,12 +1,12 @@
 // Synthesis follows its examples (issue 21): without ../shared, on the built-in steps.
 //  - the touch-down lands on the first frame at or after the beat, also when the beats fall
 //    between frames (173 bpm at 60 fps), and evaluate measures it to the millisecond;
-//  - between lift-off and touch-down (no crossfade there) the pelvis and the upper body are
-//    those of the chosen example, aligned onto the planned support and time-warped: checked here
-//    against the example clip itself, sampled at the hand-warped time, not through synthesis;
+//  - between lift-off and touch-down, with the transition blend off, the pelvis heading and the
+//    upper body are those of the chosen example, aligned onto the planned support and
+//    time-warped: checked against the example clip itself, not through synthesis;
 //  - the dancers face each other most of the time;
-//  - consecutive steps are crossfaded (no jump in the trunk at a step's start);
-//  - the chosen example is the nearest of the k candidates when continuity does not count.
+//  - consecutive steps are blended (no jump in the trunk at a step's start);
+//  - the chosen example is the nearest of the k candidates when continuity and repetition do not count.
 #include <doctest/doctest.h>
 
 #include "evaluate.h"
@@ -46,7 +46,7 @@ const char* const kUpper[] = {"Spine", "Spine1", "Neck", "Head", "LeftShoulder",
 
 // Between lift-off and touch-down the synthesized pelvis and upper body are the example's to
 // round-off (measured: 1e-13 cm, 1e-12 deg); the bounds leave room for another compiler only.
-constexpr double kPelvisCm = 0.1, kPelvisDeg = 0.1, kJointDeg = 0.1;
+constexpr double kPelvisDeg = 0.1, kJointDeg = 0.1;
 constexpr double kEarlyRest = 0.005;  // s: see the touch-down case
 // The largest change from one frame to the next over the plan, at 60 fps: measured 3.0 cm and
 // 11.0 degrees for the root (the turns), 3.0 degrees for an upper-body joint; without the crossfade
@@ -88,53 +88,49 @@ TEST_CASE("touch-downs on beats that fall between frames (173 bpm at 60 fps): wh
     }
 }
 
-TEST_CASE("pelvis and upper body between lift-off and touch-down are the aligned, time-warped example's") {
+TEST_CASE("pelvis heading and upper body between lift-off and touch-down are the aligned, time-warped example's") {
     const Song song = test::steady(180, 32, 0.5);
     const FootplanResult fr = make_footplans(three_moves(), song, {});
     const StepDatabase db = builtin_database();
     const DancerFootplan& fp = fr.footplan.leader;
+    SynthesisOptions o;
+    o.blend_time = 0;  // no transition offset: the example itself (the blend has its own test)
     SynthesisReport report;
-    const Motion m = synthesize(fp, db, {}, &report);
+    const Motion m = synthesize(fp, db, o, &report);
     REQUIRE(report.chosen.size() == fp.steps.size());
     int checked = 0;
-    double worst_cm = 0, worst_yaw = 0, worst_joint = 0;
-    for (size_t i = 1; i < fp.steps.size(); ++i) {
+    double worst_yaw = 0, worst_joint = 0;
+    for (size_t i = 1; i + 1 < fp.steps.size(); ++i) {
         const Footstep& s = fp.steps[i];
         const Step& ex = db.steps()[size_t(report.chosen[i].step)];
         if (ex.mirrored) continue;                            // the unmirrored examples suffice here
         const double t = 0.5 * (s.lift_off + s.touch_down);   // mid-swing: the support foot's mid-stance
-        if (fp.steps[i - 1].end > t) continue;                // inside a crossfade
-        // The example's own time line, lift-off to touch-down mapped linearly onto the plan's.
+        // The step plays from the middle of its double support with the previous one to the middle of the next's.
+        const double from = 0.5 * (s.start + std::max(s.start, fp.steps[i - 1].end));
+        const double to = 0.5 * (fp.steps[i + 1].start + std::max(fp.steps[i + 1].start, s.end));
+        if (t < from || t >= to) continue;
+        // The example's own time line mapped onto the plan's (step_warp.h, its own tests in
+        // test_step_warp.cpp); the example's touch-down is where its foot came to rest
+        // (ExampleClip::rest_onset, up to three frames before the detected contact).
         const Motion& clip = *db.motion(ex.clip);
-        const double u = (t - s.lift_off) / (s.touch_down - s.lift_off);
-        // The example's touch-down is where its foot came to rest (ExampleClip::rest_onset, up to
-        // three frames before the detected contact), as synthesis.cpp's fit() takes it.
         const int touch = std::max(ex.lift_off, ExampleClip(db.motion(ex.clip), m.skeleton).rest_onset(ex.touch_down, ex.foot));
-        const double te = (ex.lift_off + u * (touch - ex.lift_off)) * clip.frame_time;
+        const double dt = clip.frame_time;
+        const double pt[4] = {s.start, s.lift_off, s.touch_down, s.end}, et[4] = {ex.start * dt, ex.lift_off * dt, touch * dt, ex.end * dt};
+        const double te = TimeWarp(pt, et, o.max_stretch, o.max_squeeze).at(t);
         const WorldPose we = clip.world_pose(te);
         const int f = int(std::lround(t / m.frame_time));
         REQUIRE(std::abs(f * m.frame_time - t) < 1e-6);  // 180 bpm at 60 fps: mid-swing is on a frame
         const WorldPose wo = m.world_pose(f);
-        // The example's pelvis put where the step's alignment puts it (align_step, step_warp.h:
-        // its own tests in test_step_warp.cpp), against the synthesized pelvis.
-        const Rigid2D align = align_step(ex.sup, ex.f0, ex.f1, s.sup, s.f0, s.f1, SynthesisOptions{}.fit_weight);
-        // The feet are then put on the footprints and the root follows their mean horizontal
-        // correction (leg_plant.cpp, step 3): that shift, from the ankles, is added here.
-        glm::dvec3 shift(0.0);
-        for (Foot foot : {Foot::Left, Foot::Right}) {
-            const int ae = find_foot_joints(clip.skeleton, foot).ankle, ao = find_foot_joints(m.skeleton, foot).ankle;
-            shift += 0.5 * (wo.positions[size_t(ao)] - align.apply(we.positions[size_t(ae)]));
-        }
-        shift.y = 0;
-        const glm::dvec3 pe = align.apply(we.positions[0]) + shift, po = wo.positions[0];
+        // The example's pelvis turned by the step's alignment (align_step, step_warp.h). Its
+        // position is not the example's: the root follows the feet's low-passed correction
+        // (leg_plant.cpp).
+        const Rigid2D align = align_step(ex.sup, ex.f0, ex.f1, s.sup, s.f0, s.f1, o.fit_weight);
         const double ye = wrap_angle(pelvis_yaw(clip.skeleton, we) + align.yaw), yo = pelvis_yaw(m.skeleton, wo);
-        INFO("step " << i << " at " << t << " s: pelvis of the aligned example (" << pe.x << ", " << pe.z << ", " << ye / kDeg
-                     << " deg), synthesized (" << po.x << ", " << po.z << ", " << yo / kDeg << " deg)");
-        const double cm = std::hypot(pe.x - po.x, pe.z - po.z), yaw = std::abs(wrap_angle(ye - yo)) / kDeg;
-        CHECK(cm <= kPelvisCm);
+        INFO("step " << i << " at " << t << " s: pelvis heading of the aligned example " << ye / kDeg << " deg, synthesized "
+                     << yo / kDeg << " deg");
+        const double yaw = std::abs(wrap_angle(ye - yo)) / kDeg;
         CHECK(yaw <= kPelvisDeg);
-        CHECK(std::abs(pe.y - po.y) <= report.plant.max_drop + kPelvisCm);  // lowered only where a leg cannot reach
-        worst_cm = std::max(worst_cm, cm), worst_yaw = std::max(worst_yaw, yaw);
+        worst_yaw = std::max(worst_yaw, yaw);
         // The upper body: each joint's local rotation.
         const LocalPose le = clip.local_pose(te), lo = m.local_pose(double(f) * m.frame_time);
         for (const char* name : kUpper) {
@@ -147,8 +143,8 @@ TEST_CASE("pelvis and upper body between lift-off and touch-down are the aligned
         }
         ++checked;
     }
-    MESSAGE("checked " << checked << " steps: pelvis off by " << worst_cm << " cm, " << worst_yaw << " deg; upper-body joints by "
-                       << worst_joint << " deg at most");
+    MESSAGE("checked " << checked << " steps: pelvis heading off by " << worst_yaw << " deg; upper-body joints by " << worst_joint
+                       << " deg at most");
     CHECK(checked >= 8);
 }
 
@@ -188,12 +184,12 @@ TEST_CASE("steps are crossfaded: the trunk never jumps from one frame to the nex
     CHECK(joint_step <= kJointStepBound);
 }
 
-TEST_CASE("with continuity off, the chosen example is the nearest of the k candidates") {
+TEST_CASE("with continuity and repetition off, the chosen example is the nearest of the k candidates") {
     const Song song = test::steady(180, 32, 0.5);
     const FootplanResult fr = make_footplans(three_moves(), song, {});
     const StepDatabase db = builtin_database();
     SynthesisOptions one, eight;
-    one.candidates = 1, one.continuity = 0, one.variety = 0;
+    one.candidates = 1, one.continuity = 0, one.variety = 0, one.repetition = 0;
     eight = one;
     eight.candidates = 8;
     SynthesisReport r1, r8;

@@ -1,0 +1,111 @@
+// Synthesis without lurches or slams (issue 15, item 3), on the built-in steps:
+//  - a transition between examples keeps the hips' acceleration bounded (the inertialized
+//    blend), where switching examples outright jerks them;
+//  - a warped example's touch-down is on the plan's frame;
+//  - the leg-IK correction of planted feet is reported: about nothing when the motion's feet are
+//    already on their footprints, the offset when the whole dancer stands off its marks;
+//  - no example step is played again while an unused near one is at hand.
+#include <doctest/doctest.h>
+
+#include "evaluate.h"
+#include "leg_plant.h"
+#include "duet/footplan_convert.h"
+#include "test_plans.h"
+#include "step_database.h"
+#include "synthesis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+using namespace duet;
+using namespace duet::stepspace;
+
+namespace {
+
+FootplanResult eight_bars() {
+    return make_footplans(test::make_plan({{"Mambo", test::mambo(), "Mambo_P", test::mambo_p()},
+                                           {"TurnRight", test::turn_right(), "Mambo_P", test::mambo_p()},
+                                           {"Pasito", test::pasito(), "Mambo_P", test::mambo_p()},
+                                           {"Mambo", test::mambo(), "Mambo_P", test::mambo_p()}}),
+                          test::steady(180, 32, 0.5), {});
+}
+
+// The largest acceleration of the root (cm/s²), second differences low-passed over three frames
+// (a [1 2 1] / 4 kernel, as the figures low-pass before their percentiles).
+double peak_root_acceleration(const Motion& m) {
+    const double dt = m.frame_time;
+    std::vector<glm::dvec3> acc;
+    for (int f = 1; f + 1 < m.frames(); ++f)
+        acc.push_back((m.root_positions[size_t(f + 1)] - 2.0 * m.root_positions[size_t(f)] + m.root_positions[size_t(f - 1)]) / (dt * dt));
+    double peak = 0;
+    for (size_t f = 1; f + 1 < acc.size(); ++f) peak = std::max(peak, glm::length(0.25 * acc[f - 1] + 0.5 * acc[f] + 0.25 * acc[f + 1]));
+    return peak;
+}
+
+} // namespace
+
+TEST_CASE("a transition between examples keeps the hips' acceleration bounded") {
+    const FootplanResult fr = eight_bars();
+    const StepDatabase db = builtin_database();
+    SynthesisOptions blended, switched;
+    switched.blend_time = 0;  // the next example takes over outright
+    const double smooth = peak_root_acceleration(synthesize(fr.footplan.leader, db, blended));
+    const double jerky = peak_root_acceleration(synthesize(fr.footplan.leader, db, switched));
+    MESSAGE("peak root acceleration: blended " << smooth << " cm/s², switched outright " << jerky << " cm/s²");
+    // Real salsa hips: a p99 of about 690 cm/s² (issue 15); the built-in steps' own peaks are
+    // below 1500 (measured: 1080 blended; an outright switch: 11000).
+    CHECK(smooth <= 1500);
+    CHECK(jerky >= 2 * smooth);
+}
+
+TEST_CASE("a warped example's touch-down lands on the plan's frame") {
+    const FootplanResult fr = eight_bars();
+    const DancerFootplan& fp = fr.footplan.leader;
+    const Motion m = synthesize(fp, builtin_database());
+    const DancerEvaluation e = evaluate_dancer(m, &fp, nullptr);
+    CHECK(e.steps == int(fp.steps.size()));
+    CHECK(e.touchdowns_within_frame == e.steps);
+    CHECK(e.placement_max_cm <= 0.5);
+}
+
+TEST_CASE("leg-IK correction of planted feet is reported, and non-zero when the feet are off their marks") {
+    const FootplanResult fr = eight_bars();
+    const DancerFootplan& fp = fr.footplan.leader;
+    SynthesisReport report;
+    const Motion m = synthesize(fp, builtin_database(), {}, &report);
+    // Every stance of both feet: the plan's steps' touch-downs plus the two first stances.
+    CHECK(report.plant.plants == int(fp.steps.size()) + 2);
+    CHECK(report.plant.correction_mean_cm >= 0);
+    CHECK(report.plant.correction_max_cm >= report.plant.correction_mean_cm);
+    // Planted again, the synthesized motion needs almost no correction: its feet are on the marks.
+    Motion again = m;
+    const PlantReport on = plant_feet(again, fp);
+    MESSAGE("correction: synthesis " << report.plant.correction_mean_cm << " / " << report.plant.correction_max_cm
+                                     << " cm, replanted " << on.correction_mean_cm << " / " << on.correction_max_cm << " cm");
+    CHECK(on.correction_max_cm <= 0.5);
+    // The whole dancer 6 cm off to the side: every planted foot is pulled back by about 6 cm.
+    Motion off = m;
+    for (auto& r : off.root_positions) r.z += 6;
+    const PlantReport pulled = plant_feet(off, fp);
+    CHECK(pulled.correction_mean_cm == doctest::Approx(6).epsilon(0.1));
+    CHECK(pulled.correction_max_cm >= 6 - 0.5);
+}
+
+TEST_CASE("an example step is not played again while an unused near one is at hand") {
+    const FootplanResult fr = eight_bars();
+    const StepDatabase db = builtin_database();
+    SynthesisOptions fresh, repeat;
+    repeat.repetition = 0;
+    SynthesisReport rf, rr;
+    synthesize(fr.footplan.leader, db, fresh, &rf);
+    synthesize(fr.footplan.leader, db, repeat, &rr);
+    auto distinct = [](const SynthesisReport& r) {
+        std::set<int> s;
+        for (const ChosenStep& c : r.chosen) s.insert(c.step);
+        return int(s.size());
+    };
+    MESSAGE("distinct examples in " << rf.chosen.size() << " steps: " << distinct(rf) << " with the repetition cost, " << distinct(rr)
+                                    << " without");
+    CHECK(distinct(rf) > distinct(rr));
+}
