@@ -8,7 +8,6 @@
 -- measures real couples instead of one duet (the real-vs-real baseline). Prints the couple
 -- figures (both dancers pooled) and each dancer's, as stepspace.naturalness computes them.
 local options = require "duet.options"
-local pipeline = require "duet.pipeline"
 local specs = {
   { "leader", nil, "the leader's BVH clip", type = "string" },
   { "partner", nil, "the partner's BVH clip", type = "string" },
@@ -40,29 +39,10 @@ local function parse_pairs(text, option)
   return set
 end
 
--- The couples of a folder: leader and follower clips paired by their number NN.
+-- The couples of a folder (duet.naturalness), or the usage failure.
 local function couples(dir, wanted, option)
-  local leaders, followers = {}, {}
-  for _, path in ipairs(pipeline.mocap_files(dir)) do
-    local name = path:match("([^/]+)$")
-    local n = name:match("^cmu_60_(%d+)_salsa_leader%.bvh$")
-    if n then leaders[tonumber(n)] = path end
-    n = name:match("^cmu_61_(%d+)_salsa_follower%.bvh$")
-    if n then followers[tonumber(n)] = path end
-  end
-  local numbers = {}
-  for n in pairs(leaders) do
-    if followers[n] and (not wanted or wanted[n]) then numbers[#numbers + 1] = n end
-  end
-  table.sort(numbers)
-  if #numbers == 0 then
-    fail(("--%s %s: no couples cmu_60_NN_salsa_leader.bvh / cmu_61_NN_salsa_follower.bvh there"):format(option, dir))
-  end
-  local stepspace = require "stepspace"
-  local list = {}
-  for _, n in ipairs(numbers) do
-    list[#list + 1] = { leader = stepspace.load_bvh(leaders[n]), partner = stepspace.load_bvh(followers[n]), number = n }
-  end
+  local list, numbers = require("duet.naturalness").couples(dir, wanted)
+  if not list then fail(("--%s %s"):format(option, numbers)) end
   return list, numbers
 end
 

@@ -1,12 +1,13 @@
 -- scripts/salsa.lua: the main job — from a song to a finished duet.
 --
 --   duet scripts/salsa.lua [--song F] [--rules F] [--moves F] [--seed N] [--mocap DIR]
---                          [--out DIR] [--view] [--no-video]
+--                          [--reference DIR] [--out DIR] [--view] [--no-video]
 --
 -- Loads the song, generates the danceplan, writes out/danceplan.xml and its chart, converts it
 -- to footplans, synthesizes both dancers (from the built-in example steps, or the BVH clips in
 -- --mocap), joins their hands, writes out/leader.bvh and out/partner.bvh, renders out/duet.mp4
--- with the music (or opens the window with --view), and writes out/report.md.
+-- with the music (or opens the window with --view), and writes out/report.md (with a Naturalness
+-- section against the real couples of --reference, default the --mocap folder, when it has any).
 -- A mistake in the command line or an input file (a missing or unreadable song, rules or moves,
 -- an --out that cannot be a folder, an unknown option): one line, exit status 2, nothing written.
 local options = require "duet.options"
@@ -20,6 +21,7 @@ local specs = {
   { "moves", d.moves, "the moves file" },
   { "seed", d.seed, "random seed of the danceplan", type = "integer" },
   { "mocap", nil, "a folder of BVH clips to take the example steps from", type = "string" },
+  { "reference", nil, "a folder of real couples for the report's Naturalness section (default: --mocap)", type = "string" },
   { "out", d.out, "the folder for the results" },
   { "view", false, "open the window instead of rendering the video" },
   { "video", true, "render out/duet.mp4 (--no-video skips it)" },
@@ -42,6 +44,9 @@ options.main(arg, specs, "scripts/salsa.lua", function(opts)
   for k, v in pairs(d) do
     if opts[k] == nil then opts[k] = v end
   end
+  -- The Naturalness section's real couples: --reference (which must have some), else --mocap's, if any.
+  opts.reference_given = opts.reference ~= nil
+  if opts.reference == nil then opts.reference = opts.mocap end
   local problems = pipeline.check_inputs(opts)
   if #problems > 0 then usage_failure(problems) end
   local traceback

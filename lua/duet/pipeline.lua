@@ -84,6 +84,13 @@ function M.check_inputs(opts)
   if opts.mocap and #M.mocap_files(opts.mocap) == 0 then
     problems[#problems + 1] = ("--mocap %s: no .bvh files there"):format(opts.mocap)
   end
+  if opts.reference_given then
+    local names = table.concat(M.mocap_files(opts.reference), "\n")
+    if not (names:find("cmu_60_%d+_salsa_leader%.bvh") and names:find("cmu_61_%d+_salsa_follower%.bvh")) then
+      problems[#problems + 1] = ("--reference %s: no couples cmu_60_NN_salsa_leader.bvh / cmu_61_NN_salsa_follower.bvh there")
+        :format(opts.reference)
+    end
+  end
   if opts.out then problems[#problems + 1] = M.output_dir_problem(opts.out) end
   -- GLFW needs a display for the window: without one, --view would fail after all the work.
   local function set(name) return (os.getenv(name) or "") ~= "" end
@@ -176,8 +183,10 @@ function M.join_hands(leader, partner, plan, opts, song)
   return require("ik").hands { leader = leader, partner = partner, plan = plan, song = song, blend = opts.blend or 0.2 }
 end
 
-function M.evaluate(leader, partner, fl, fp, song)
-  return require("stepspace").evaluate { leader = leader, partner = partner, footplans = { fl, fp }, song = song }
+-- `synthesis` (optional): the reports of M.synthesize, for how far leg IK pulled the feet.
+function M.evaluate(leader, partner, fl, fp, song, synthesis)
+  return require("stepspace").evaluate { leader = leader, partner = partner, footplans = { fl, fp }, song = song,
+                                         synthesis = synthesis and { synthesis.leader, synthesis.partner } }
 end
 
 -- The window's Regenerate button (viewer.show's regenerate): a new plan for `seed` from the
@@ -260,8 +269,18 @@ function M.run(opts, log, inputs)
   r.files[#r.files + 1] = path "partner.bvh"
 
   r.evaluation = stage(log, "evaluation", function()
-    return M.evaluate(r.leader, r.partner, r.fl, r.fp, r.song)
+    return M.evaluate(r.leader, r.partner, r.fl, r.fp, r.song, r.synthesis)
   end)
+  -- Issue 15's naturalness against the real couples of opts.reference (scripts/salsa.lua:
+  -- --reference, default the --mocap folder), when it has any.
+  local reference, numbers = nil, nil
+  if opts.reference then reference, numbers = require("duet.naturalness").couples(opts.reference) end
+  if reference then
+    r.naturalness = stage(log, "naturalness", function()
+      return require("duet.naturalness").measure(r.leader, r.partner, reference)
+    end)
+    r.naturalness_pairs, r.naturalness_dir = numbers, opts.reference
+  end
 
   local viewer = require "viewer"
   local couple = { leader = r.leader, partner = r.partner, plan = r.plan, song = r.song, footplans = { r.fl, r.fp } }

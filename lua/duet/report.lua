@@ -102,6 +102,10 @@ function M.markdown(r)
   row("planted-foot slide, mean (cm)", "slide_mean_cm", "%.3f")
   row("planted-foot slide, max (cm)", "slide_max_cm", "%.3f")
   row("root drift (cm)", "root_drift_cm", "%.1f")
+  row("leg IK pull on planted feet, mean (cm)", "ik_correction_mean_cm", "%.2f")
+  row("leg IK pull on planted feet, max (cm)", "ik_correction_max_cm", "%.2f")
+  w()
+  w("The leg IK pull is how far leg IK had to move each planted foot from where the blended examples put it (per stance, its largest distance): a placement of 0.000 cm says the IK reached its target, this says how far it had to pull.")
   w()
   local c = e.couple
   w(("Couple: trunks never closer than %s cm, legs %s cm; hip to hip median %s cm (5th percentile %s, min %s, max %s); facing each other %s%% of frames.")
@@ -121,6 +125,7 @@ function M.markdown(r)
     end
   end
   w()
+  if r.naturalness then require("duet.naturalness").markdown(w, r.naturalness, r.naturalness_pairs, r.naturalness_dir) end
   if r.options.mocap then
     w("The example steps came from the CMU Graphics Lab Motion Capture Database. The data used in this project was")
     w("obtained from mocap.cs.cmu.edu. The database was created with funding from NSF EIA-0196217.")

@@ -7,11 +7,14 @@
 //       -> Motion, report     report: {role=, steps=, max_miss= (cm), max_drop= (cm), plants=,
 //                                      ik_correction_mean_cm=, ik_correction_max_cm= (leg_plant.h),
 //                                      clips = {path per step}, distance = mean query distance}
-//   stepspace.evaluate{leader = Motion, partner = Motion, footplans = {fl, fp}, song = Song}
+//   stepspace.evaluate{leader = Motion, partner = Motion, footplans = {fl, fp}, song = Song,
+//                      synthesis = {leader_report, partner_report}}
 //       -> {leader = {...}, partner = {...}, couple = {...}}   (evaluate.h; figures that could
 //          not be measured are absent). footplans and song are optional (reference clips);
 //          partner is optional (no couple figures then). Per dancer, timing_ms lists each
-//          planned step's touch-down found minus planned (false: none found).
+//          planned step's touch-down found minus planned (false: none found). With the
+//          synthesis reports: plants, ik_correction_mean_cm, ik_correction_max_cm (how far leg
+//          IK pulled each planted foot, leg_plant.h), per dancer and pooled for the couple.
 #include "evaluate.h"
 #include "synthesis.h"
 
@@ -45,6 +48,9 @@ void push_dancer(lua_State* L, const DancerEvaluation& e) {
     lua::set_field(L, "root_wander_cm", e.root_wander_cm);
     lua::set_field(L, "heading_drift_deg", e.heading_drift_deg);
     lua::set_field_measured(L, "frame_ms", e.frame_time * 1000);
+    lua::set_field(L, "plants", e.plants);
+    lua::set_field_measured(L, "ik_correction_mean_cm", e.ik_correction_mean_cm);
+    lua::set_field_measured(L, "ik_correction_max_cm", e.ik_correction_max_cm);
     lua_createtable(L, int(e.timing_ms.size()), 0);
     for (size_t i = 0; i < e.timing_ms.size(); ++i) {
         if (std::isfinite(e.timing_ms[i])) lua_pushnumber(L, e.timing_ms[i]);
@@ -125,7 +131,7 @@ int w_synthesize(lua_State* L) {
 
 int w_evaluate(lua_State* L) {
     return lua::guard(L, [&] {
-        lua::Options o(L, 1, "stepspace.evaluate", {"leader", "partner", "footplans", "song"});
+        lua::Options o(L, 1, "stepspace.evaluate", {"leader", "partner", "footplans", "song", "synthesis"});
         auto leader = o.object<Motion>("leader", true);
         auto partner = o.object<Motion>("partner");
         std::shared_ptr<DancerFootplan> plans[2];
@@ -142,12 +148,34 @@ int w_evaluate(lua_State* L) {
         lua_pop(L, 1);
         auto song = o.object<Song>("song");
 
-        const DancerEvaluation el = evaluate_dancer(*leader, plans[0].get(), song.get());
+        DancerEvaluation el = evaluate_dancer(*leader, plans[0].get(), song.get());
+        DancerEvaluation ep = partner ? evaluate_dancer(*partner, plans[1].get(), song.get()) : DancerEvaluation{};
+        // The synthesis reports ({leader, partner} of stepspace.synthesize): their IK corrections.
+        const int ts = o.push("synthesis");
+        if (ts == LUA_TTABLE) {
+            DancerEvaluation* dancers[2] = {&el, &ep};
+            for (int i = 0; i < 2; ++i) {
+                if (lua_rawgeti(L, -1, i + 1) == LUA_TTABLE) {
+                    lua_getfield(L, -1, "plants");
+                    lua_getfield(L, -2, "ik_correction_mean_cm");
+                    lua_getfield(L, -3, "ik_correction_max_cm");
+                    if (!lua_isinteger(L, -3) || !lua_isnumber(L, -2) || !lua_isnumber(L, -1))
+                        o.fail("synthesis", "{leader, partner} reports of stepspace.synthesize");
+                    add_plant_report(*dancers[i], int(lua_tointeger(L, -3)), lua_tonumber(L, -2), lua_tonumber(L, -1));
+                    lua_pop(L, 3);
+                } else if (!lua_isnil(L, -1)) {
+                    o.fail("synthesis", "{leader, partner} reports of stepspace.synthesize");
+                }
+                lua_pop(L, 1);
+            }
+        } else if (ts != LUA_TNIL) {
+            o.fail("synthesis", "{leader, partner} reports of stepspace.synthesize");
+        }
+        lua_pop(L, 1);
         lua_createtable(L, 0, 3);
         push_dancer(L, el);
         lua_setfield(L, -2, "leader");
         if (partner) {
-            const DancerEvaluation ep = evaluate_dancer(*partner, plans[1].get(), song.get());
             push_dancer(L, ep);
             lua_setfield(L, -2, "partner");
             const CoupleEvaluation c = evaluate_couple(*leader, *partner);

@@ -228,6 +228,12 @@ CoupleEvaluation evaluate_couple(const Motion& a, const Motion& b) {
     return ev;
 }
 
+void add_plant_report(DancerEvaluation& e, int plants, double mean_cm, double max_cm) {
+    e.plants = plants;
+    e.ik_correction_mean_cm = plants > 0 ? mean_cm : kNotMeasured;
+    e.ik_correction_max_cm = plants > 0 ? max_cm : kNotMeasured;
+}
+
 DancerEvaluation combine(const DancerEvaluation& a, const DancerEvaluation& b) {
     auto mean = [](double x, int nx, double y, int ny) {
         if (nx == 0 && ny == 0) return kNotMeasured;
@@ -254,6 +260,9 @@ DancerEvaluation combine(const DancerEvaluation& a, const DancerEvaluation& b) {
     c.root_drift_cm = std::max(a.root_drift_cm, b.root_drift_cm);
     c.root_wander_cm = std::max(a.root_wander_cm, b.root_wander_cm);
     c.heading_drift_deg = std::max(a.heading_drift_deg, b.heading_drift_deg);
+    c.plants = a.plants + b.plants;
+    c.ik_correction_mean_cm = mean(a.ik_correction_mean_cm, a.plants, b.ik_correction_mean_cm, b.plants);
+    c.ik_correction_max_cm = max(a.ik_correction_max_cm, b.ik_correction_max_cm);
     c.frame_time = a.frame_time;
     return c;
 }

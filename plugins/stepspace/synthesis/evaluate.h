@@ -48,6 +48,10 @@ struct DancerEvaluation {
     double contact_to_beat_median_ms = kNotMeasured;
     double root_drift_cm = 0, root_wander_cm = 0, heading_drift_deg = 0;
     double frame_time = 0;
+    // How far leg IK pulled each planted foot (leg_plant.h's PlantReport), when the synthesis
+    // report is given (add_plant_report): a motion alone cannot tell.
+    int plants = 0;
+    double ik_correction_mean_cm = kNotMeasured, ik_correction_max_cm = kNotMeasured;
 };
 
 struct CoupleEvaluation {
@@ -61,6 +65,8 @@ struct CoupleEvaluation {
 DancerEvaluation evaluate_dancer(const Motion& motion, const DancerFootplan* plan, const Song* song);
 // Both motions sampled at the first one's frame times, over the shorter duration.
 CoupleEvaluation evaluate_couple(const Motion& leader, const Motion& partner);
+// The IK correction figures of a synthesis (plants, mean and max cm) into a dancer's figures.
+void add_plant_report(DancerEvaluation& e, int plants, double mean_cm, double max_cm);
 // The two dancers' figures together: counts added, means weighted by their counts, maxima.
 DancerEvaluation combine(const DancerEvaluation& a, const DancerEvaluation& b);
 

@@ -232,6 +232,14 @@ PlantReport plant_feet(Motion& m, const DancerFootplan& plan, const PlantOptions
             c += 0.5 * glm::dvec2(d.x, d.z);
         }
         shift[size_t(f)] = c;
+    }
+    // The shift follows the corrections low-passed: a swing whose example lands 20 cm off its
+    // footprint changes the mean correction by 10 cm within the swing's tenth of a second, a
+    // lurch of the pelvis (2000 cm/s²); the legs absorb the difference (and the drop below
+    // lets them reach).
+    shift = box_twice(shift, std::max(1, int(std::lround(kShiftSmoothing / dt))));
+    for (int f = 0; f < n; ++f) {
+        const glm::dvec2& c = shift[size_t(f)];
         for (int s = 0; s < 2; ++s) {
             const LegFrame& l = leg[s][size_t(f)];
             const glm::dvec3& goal = target[s].ankle[size_t(f)];
@@ -243,10 +251,6 @@ PlantReport plant_feet(Motion& m, const DancerFootplan& plan, const PlantOptions
         }
     }
     drop = smooth_upper(drop, std::max(1, int(std::lround(0.12 / dt))));
-    // The shift follows the corrections low-passed: a swing whose example lands 20 cm off its
-    // footprint changes the mean correction by 10 cm within the swing's tenth of a second, a
-    // lurch of the pelvis (2000 cm/s²); the legs absorb the difference.
-    shift = box_twice(shift, std::max(1, int(std::lround(kShiftSmoothing / dt))));
 
     // 4. Two-bone IK per leg and frame.
     const size_t nj = size_t(m.joints());
