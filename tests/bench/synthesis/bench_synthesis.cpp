@@ -1,5 +1,7 @@
-// Synthesis of both dancers for a 3-minute song at 60 fps, on the built-in steps; the counter
-// "x_realtime" is song seconds per second of synthesis on one core (goal: at least 100).
+// Synthesis of both dancers for a 3-minute song at 60 fps, on the built-in steps and (with
+// ../shared/mocap) on the CMU clips, leader clips for the leader and follower clips for the
+// partner; the counter "x_realtime" is song seconds per second of synthesis on one core (issue
+// 15: at least 500).
 // Naturalness of that duet against the CMU salsa couples 01-08 (issue 15: at most 2 s), or,
 // without ../shared/mocap, against the duet itself (the counter "cmu_reference" says which).
 #include "duet/bvh.h"
@@ -14,6 +16,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
 
 using namespace duet;
@@ -47,6 +50,39 @@ void BM_SynthesizeCouple(benchmark::State& state) {
         benchmark::Counter(fr.footplan.leader.duration * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SynthesizeCouple)->Unit(benchmark::kMillisecond);
+
+// The CMU clips of ../shared/mocap (all of them, as the main job's --mocap takes them), or none.
+std::vector<std::string> cmu_clips() {
+    std::vector<std::string> paths;
+    const std::string dir = test::shared_dir().empty() ? "" : test::shared_dir() + "/mocap";
+    if (dir.empty() || !std::filesystem::is_directory(dir)) return paths;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        if (e.path().extension() == ".bvh") paths.push_back(e.path().string());
+    std::sort(paths.begin(), paths.end());
+    return paths;
+}
+
+void BM_SynthesizeCoupleCMU(benchmark::State& state) {
+    const std::vector<std::string> paths = cmu_clips();
+    if (paths.empty()) {
+        state.SkipWithError("no ../shared/mocap: the CMU clips are not here");
+        return;
+    }
+    const FootplanResult fr = three_minutes();
+    const StepDatabase db = StepDatabase::from_files(paths);
+    SynthesisOptions lo, po;
+    lo.role = "leader", po.role = "partner";
+    for (auto _ : state) {
+        Motion l = synthesize(fr.footplan.leader, db, lo);
+        Motion p = synthesize(fr.footplan.partner, db, po);
+        benchmark::DoNotOptimize(l.rotations.data());
+        benchmark::DoNotOptimize(p.rotations.data());
+    }
+    state.counters["song_s"] = fr.footplan.leader.duration;
+    state.counters["x_realtime"] =
+        benchmark::Counter(fr.footplan.leader.duration * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SynthesizeCoupleCMU)->Unit(benchmark::kMillisecond);
 
 void BM_EvaluateCouple(benchmark::State& state) {
     const FootplanResult fr = three_minutes();
