@@ -49,7 +49,15 @@ int frame_before(double t, double dt, int frames) { return std::clamp(int(std::f
 // contact (the toe too, for a foot pivoting about its ankle).
 constexpr double kRest = 0.05;
 int contact_onset(const std::vector<glm::dvec3>& ankle, const std::vector<glm::dvec3>& toe, const Contact& c) {
-    const size_t r = size_t(std::min(c.first + 2, c.last));
+    // A foot that comes down gently is low and slow (in contact for the detector) a few frames
+    // before it stops: the reference is the first frame from two into the contact on at which
+    // it stands still for a frame.
+    int ref = std::min(c.first + 2, c.last);
+    auto moving = [&](int f) {
+        return glm::length(ankle[size_t(f + 1)] - ankle[size_t(f)]) > kRest || glm::length(toe[size_t(f + 1)] - toe[size_t(f)]) > kRest;
+    };
+    while (ref < c.last && moving(ref)) ++ref;
+    const size_t r = size_t(ref);
     auto still = [&](int f) {
         return glm::length(ankle[size_t(f)] - ankle[r]) <= kRest && glm::length(toe[size_t(f)] - toe[r]) <= kRest;
     };

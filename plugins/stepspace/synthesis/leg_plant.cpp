@@ -111,10 +111,11 @@ FootTarget foot_targets(const std::vector<LegFrame>& leg, const std::vector<Plan
         const double span = plants[p + 1].from - plants[p].to;
         if (b < a || highest >= clearance || !(span > 0)) continue;
         for (int f = a; f <= b; ++f) {
-            // 1 - w^6 over w in [-1, 1]: up and down steeply, so the foot does not hover
-            // near the floor before its touch-down.
-            const double w = 2 * std::clamp((f * dt - plants[p].to) / span, 0.0, 1.0) - 1;
-            out.ankle[size_t(f)].y += (clearance - highest) * (1 - w * w * w * w * w * w);
+            // 27/4 u (1 - u)² over the swing, u from 0 to 1: up briskly (highest a third into
+            // the swing, so footstep detection sees it leave), down gently, reaching the floor
+            // at rest. The 1 - w^6 it replaces slammed the feet down at 55 cm/s (real: 13).
+            const double u = std::clamp((f * dt - plants[p].to) / span, 0.0, 1.0);
+            out.ankle[size_t(f)].y += (clearance - highest) * 6.75 * u * (1 - u) * (1 - u);
         }
     }
     return out;

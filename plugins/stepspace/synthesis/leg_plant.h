@@ -11,8 +11,8 @@
 // continuous, lands exactly on f1 at the touch-down time, and nothing slides or dips through
 // the floor while planted.
 // A swing whose foot would stay lower than `min_clearance` above the ground (a step in place
-// whose example barely lifts the foot) gets a bump over the swing (1 - w^6, w from -1 to 1),
-// so the foot visibly leaves the floor and comes down onto it (not hovering) on the beat.
+// whose example barely lifts the foot) gets a bump over the swing (27/4 u (1 - u)², u from 0
+// to 1), so the foot visibly leaves the floor and comes down onto it at rest, on the beat.
 // The root is shifted by the mean of the two feet's horizontal corrections (half a swing
 // correction while the support foot needs none), and lowered where a leg would otherwise not
 // reach (a running maximum of the needed drop, then smoothed, so it never pops). Then each leg

@@ -4,10 +4,12 @@
 //  - a warped example's touch-down is on the plan's frame;
 //  - the leg-IK correction of planted feet is reported: about nothing when the motion's feet are
 //    already on their footprints, the offset when the whole dancer stands off its marks;
-//  - no example step is played again while an unused near one is at hand.
+//  - no example step is played again while an unused near one is at hand;
+//  - a foot lifted for clearance comes down at rest.
 #include <doctest/doctest.h>
 
 #include "evaluate.h"
+#include "contacts.h"
 #include "leg_plant.h"
 #include "duet/footplan_convert.h"
 #include "test_plans.h"
@@ -108,4 +110,25 @@ TEST_CASE("an example step is not played again while an unused near one is at ha
     MESSAGE("distinct examples in " << rf.chosen.size() << " steps: " << distinct(rf) << " with the repetition cost, " << distinct(rr)
                                     << " without");
     CHECK(distinct(rf) > distinct(rr));
+}
+
+TEST_CASE("a foot lifted for clearance comes down onto the floor at rest, not slammed") {
+    const FootplanResult fr = eight_bars();
+    const DancerFootplan& fp = fr.footplan.leader;
+    SynthesisOptions o;
+    o.min_clearance = 10;  // every swing gets the clearance bump
+    const Motion m = synthesize(fp, builtin_database(), o);
+    const FootJoints legs[2] = {find_foot_joints(m.skeleton, Foot::Left), find_foot_joints(m.skeleton, Foot::Right)};
+    double worst = 0;
+    for (const Footstep& s : fp.steps) {
+        const int f = int(std::ceil(s.touch_down / m.frame_time - 1e-9));
+        if (f < 1 || f >= m.frames()) continue;
+        const int ankle = legs[int(s.foot)].ankle;
+        const double drop = m.world_pose(f - 1).positions[size_t(ankle)].y - m.world_pose(f).positions[size_t(ankle)].y;
+        worst = std::max(worst, drop);
+    }
+    MESSAGE("largest ankle drop in the frame before a touch-down: " << worst << " cm");
+    // A 10 cm bump of 27/4 u (1 - u)² over a 0.17 s swing at 60 fps ends with a frame of about
+    // 0.6 cm (36 cm/s); the steep 1 - w^6 it replaced dropped 7 cm in that frame (420 cm/s).
+    CHECK(worst <= 1.5);
 }
