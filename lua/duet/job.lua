@@ -21,6 +21,7 @@ function M.specs(d)
     { "moves", d.moves, "the moves file" },
     { "seed", d.seed, "random seed of the danceplan", type = "integer" },
     { "mocap", nil, "a folder of BVH clips to take the example steps from", type = "string" },
+    { "reference", nil, "a folder of real couples for the report's Naturalness section (default: --mocap)", type = "string" },
     { "out", d.out, "the folder for the results" },
     { "view", false, "open the window instead of rendering the video" },
     { "video", true, "render out/duet.mp4 (--no-video skips it)" },
@@ -56,6 +57,9 @@ function M.main(args, program, specs, resolve)
     for k, v in pairs(d) do
       if opts[k] == nil then opts[k] = v end
     end
+    -- The Naturalness section's real couples: --reference (which must have some), else --mocap's, if any.
+    opts.reference_given = opts.reference ~= nil
+    if opts.reference == nil then opts.reference = opts.mocap end
     problems = pipeline.check_inputs(opts)
     if #problems > 0 then usage_failure(problems) end
     local traceback

@@ -1,15 +1,20 @@
 // Lua binding of synthesis and evaluation.
 //
 //   stepspace.synthesize(footplan, db [, {fps = 60, seed = 0, role = "leader"|"partner",
-//                        candidates = 8, continuity = 0.3, variety = 0.05, timing_weight = 0.5,
-//                        fit_weight = 0.25, max_stretch = 2.5, min_clearance = 4}])
-//       -> Motion, report     report: {role=, steps=, max_miss= (cm), max_drop= (cm),
+//                        candidates = 8, continuity = 0.3, variety = 0.05, timing_weight = 2,
+//                        fit_weight = 0.25, max_stretch = 2.5, max_squeeze = 1, min_clearance = 4, repetition = 0.5,
+//                        blend_time = 0.6}])
+//       -> Motion, report     report: {role=, steps=, max_miss= (cm), max_drop= (cm), plants=,
+//                                      ik_correction_mean_cm=, ik_correction_max_cm= (leg_plant.h),
 //                                      clips = {path per step}, distance = mean query distance}
-//   stepspace.evaluate{leader = Motion, partner = Motion, footplans = {fl, fp}, song = Song}
+//   stepspace.evaluate{leader = Motion, partner = Motion, footplans = {fl, fp}, song = Song,
+//                      synthesis = {leader_report, partner_report}}
 //       -> {leader = {...}, partner = {...}, couple = {...}}   (evaluate.h; figures that could
 //          not be measured are absent). footplans and song are optional (reference clips);
 //          partner is optional (no couple figures then). Per dancer, timing_ms lists each
-//          planned step's touch-down found minus planned (false: none found).
+//          planned step's touch-down found minus planned (false: none found). With the
+//          synthesis reports: plants, ik_correction_mean_cm, ik_correction_max_cm (how far leg
+//          IK pulled each planted foot, leg_plant.h), per dancer and pooled for the couple.
 #include "evaluate.h"
 #include "synthesis.h"
 
@@ -43,6 +48,9 @@ void push_dancer(lua_State* L, const DancerEvaluation& e) {
     lua::set_field(L, "root_wander_cm", e.root_wander_cm);
     lua::set_field(L, "heading_drift_deg", e.heading_drift_deg);
     lua::set_field_measured(L, "frame_ms", e.frame_time * 1000);
+    lua::set_field(L, "plants", e.plants);
+    lua::set_field_measured(L, "ik_correction_mean_cm", e.ik_correction_mean_cm);
+    lua::set_field_measured(L, "ik_correction_max_cm", e.ik_correction_max_cm);
     lua_createtable(L, int(e.timing_ms.size()), 0);
     for (size_t i = 0; i < e.timing_ms.size(); ++i) {
         if (std::isfinite(e.timing_ms[i])) lua_pushnumber(L, e.timing_ms[i]);
@@ -71,7 +79,7 @@ int w_synthesize(lua_State* L) {
         SynthesisOptions so;
         if (!lua_isnoneornil(L, 3)) {
             lua::Options o(L, 3, "stepspace.synthesize", {"fps", "seed", "role", "candidates", "continuity", "variety", "timing_weight",
-                                                          "fit_weight", "max_stretch", "min_clearance"});
+                                                          "fit_weight", "max_stretch", "min_clearance", "repetition", "blend_time", "max_squeeze"});
             so.fps = o.number("fps", so.fps);
             if (!(so.fps > 0 && so.fps <= 1000)) o.fail("fps", "frames per second in (0, 1000]");
             const long long seed = o.integer("seed", 0);
@@ -87,7 +95,12 @@ int w_synthesize(lua_State* L) {
             so.fit_weight = o.number("fit_weight", so.fit_weight);
             so.max_stretch = o.number("max_stretch", so.max_stretch);
             so.min_clearance = o.number("min_clearance", so.min_clearance);
-            for (const char* key : {"continuity", "variety", "timing_weight", "fit_weight", "min_clearance"})
+            so.repetition = o.number("repetition", so.repetition);
+            so.max_squeeze = o.number("max_squeeze", so.max_squeeze);
+            if (!(so.max_squeeze >= 1)) o.fail("max_squeeze", "a number, 1 or more");
+            so.blend_time = o.number("blend_time", so.blend_time);
+            if (!(so.blend_time >= 0 && so.blend_time <= 5)) o.fail("blend_time", "seconds from 0 to 5");
+            for (const char* key : {"continuity", "variety", "timing_weight", "fit_weight", "min_clearance", "repetition"})
                 if (!(o.number(key, 0) >= 0)) o.fail(key, "a number, 0 or more");
             if (!(so.max_stretch >= 1)) o.fail("max_stretch", "a number, 1 or more");
         }
@@ -99,6 +112,9 @@ int w_synthesize(lua_State* L) {
         lua::set_field(L, "steps", int(report.chosen.size()));
         lua::set_field(L, "max_miss", report.plant.max_miss);
         lua::set_field(L, "max_drop", report.plant.max_drop);
+        lua::set_field(L, "plants", report.plant.plants);
+        lua::set_field(L, "ik_correction_mean_cm", report.plant.correction_mean_cm);
+        lua::set_field(L, "ik_correction_max_cm", report.plant.correction_max_cm);
         double sum = 0;
         lua_createtable(L, int(report.chosen.size()), 0);
         for (size_t i = 0; i < report.chosen.size(); ++i) {
@@ -115,7 +131,7 @@ int w_synthesize(lua_State* L) {
 
 int w_evaluate(lua_State* L) {
     return lua::guard(L, [&] {
-        lua::Options o(L, 1, "stepspace.evaluate", {"leader", "partner", "footplans", "song"});
+        lua::Options o(L, 1, "stepspace.evaluate", {"leader", "partner", "footplans", "song", "synthesis"});
         auto leader = o.object<Motion>("leader", true);
         auto partner = o.object<Motion>("partner");
         std::shared_ptr<DancerFootplan> plans[2];
@@ -132,12 +148,34 @@ int w_evaluate(lua_State* L) {
         lua_pop(L, 1);
         auto song = o.object<Song>("song");
 
-        const DancerEvaluation el = evaluate_dancer(*leader, plans[0].get(), song.get());
+        DancerEvaluation el = evaluate_dancer(*leader, plans[0].get(), song.get());
+        DancerEvaluation ep = partner ? evaluate_dancer(*partner, plans[1].get(), song.get()) : DancerEvaluation{};
+        // The synthesis reports ({leader, partner} of stepspace.synthesize): their IK corrections.
+        const int ts = o.push("synthesis");
+        if (ts == LUA_TTABLE) {
+            DancerEvaluation* dancers[2] = {&el, &ep};
+            for (int i = 0; i < 2; ++i) {
+                if (lua_rawgeti(L, -1, i + 1) == LUA_TTABLE) {
+                    lua_getfield(L, -1, "plants");
+                    lua_getfield(L, -2, "ik_correction_mean_cm");
+                    lua_getfield(L, -3, "ik_correction_max_cm");
+                    if (!lua_isinteger(L, -3) || !lua_isnumber(L, -2) || !lua_isnumber(L, -1))
+                        o.fail("synthesis", "{leader, partner} reports of stepspace.synthesize");
+                    add_plant_report(*dancers[i], int(lua_tointeger(L, -3)), lua_tonumber(L, -2), lua_tonumber(L, -1));
+                    lua_pop(L, 3);
+                } else if (!lua_isnil(L, -1)) {
+                    o.fail("synthesis", "{leader, partner} reports of stepspace.synthesize");
+                }
+                lua_pop(L, 1);
+            }
+        } else if (ts != LUA_TNIL) {
+            o.fail("synthesis", "{leader, partner} reports of stepspace.synthesize");
+        }
+        lua_pop(L, 1);
         lua_createtable(L, 0, 3);
         push_dancer(L, el);
         lua_setfield(L, -2, "leader");
         if (partner) {
-            const DancerEvaluation ep = evaluate_dancer(*partner, plans[1].get(), song.get());
             push_dancer(L, ep);
             lua_setfield(L, -2, "partner");
             const CoupleEvaluation c = evaluate_couple(*leader, *partner);

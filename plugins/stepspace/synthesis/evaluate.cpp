@@ -49,7 +49,15 @@ int frame_before(double t, double dt, int frames) { return std::clamp(int(std::f
 // contact (the toe too, for a foot pivoting about its ankle).
 constexpr double kRest = 0.05;
 int contact_onset(const std::vector<glm::dvec3>& ankle, const std::vector<glm::dvec3>& toe, const Contact& c) {
-    const size_t r = size_t(std::min(c.first + 2, c.last));
+    // A foot that comes down gently is low and slow (in contact for the detector) a few frames
+    // before it stops: the reference is the first frame from two into the contact on at which
+    // it stands still for a frame.
+    int ref = std::min(c.first + 2, c.last);
+    auto moving = [&](int f) {
+        return glm::length(ankle[size_t(f + 1)] - ankle[size_t(f)]) > kRest || glm::length(toe[size_t(f + 1)] - toe[size_t(f)]) > kRest;
+    };
+    while (ref < c.last && moving(ref)) ++ref;
+    const size_t r = size_t(ref);
     auto still = [&](int f) {
         return glm::length(ankle[size_t(f)] - ankle[r]) <= kRest && glm::length(toe[size_t(f)] - toe[r]) <= kRest;
     };
@@ -228,6 +236,12 @@ CoupleEvaluation evaluate_couple(const Motion& a, const Motion& b) {
     return ev;
 }
 
+void add_plant_report(DancerEvaluation& e, int plants, double mean_cm, double max_cm) {
+    e.plants = plants;
+    e.ik_correction_mean_cm = plants > 0 ? mean_cm : kNotMeasured;
+    e.ik_correction_max_cm = plants > 0 ? max_cm : kNotMeasured;
+}
+
 DancerEvaluation combine(const DancerEvaluation& a, const DancerEvaluation& b) {
     auto mean = [](double x, int nx, double y, int ny) {
         if (nx == 0 && ny == 0) return kNotMeasured;
@@ -254,6 +268,9 @@ DancerEvaluation combine(const DancerEvaluation& a, const DancerEvaluation& b) {
     c.root_drift_cm = std::max(a.root_drift_cm, b.root_drift_cm);
     c.root_wander_cm = std::max(a.root_wander_cm, b.root_wander_cm);
     c.heading_drift_deg = std::max(a.heading_drift_deg, b.heading_drift_deg);
+    c.plants = a.plants + b.plants;
+    c.ik_correction_mean_cm = mean(a.ik_correction_mean_cm, a.plants, b.ik_correction_mean_cm, b.plants);
+    c.ik_correction_max_cm = max(a.ik_correction_max_cm, b.ik_correction_max_cm);
     c.frame_time = a.frame_time;
     return c;
 }

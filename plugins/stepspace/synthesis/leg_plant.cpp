@@ -14,6 +14,7 @@ namespace duet::stepspace {
 namespace {
 
 const glm::dvec3 kUp(0, 1, 0);
+constexpr double kShiftSmoothing = 0.15;  // s: radius of the root shift's box average (twice)
 
 // One leg in one frame, from forward kinematics of the blended motion.
 struct LegFrame {
@@ -110,10 +111,11 @@ FootTarget foot_targets(const std::vector<LegFrame>& leg, const std::vector<Plan
         const double span = plants[p + 1].from - plants[p].to;
         if (b < a || highest >= clearance || !(span > 0)) continue;
         for (int f = a; f <= b; ++f) {
-            // 1 - w^6 over w in [-1, 1]: up and down steeply, so the foot does not hover
-            // near the floor before its touch-down.
-            const double w = 2 * std::clamp((f * dt - plants[p].to) / span, 0.0, 1.0) - 1;
-            out.ankle[size_t(f)].y += (clearance - highest) * (1 - w * w * w * w * w * w);
+            // 27/4 u (1 - u)² over the swing, u from 0 to 1: up briskly (highest a third into
+            // the swing, so footstep detection sees it leave), down gently, reaching the floor
+            // at rest. The 1 - w^6 it replaces slammed the feet down at 55 cm/s (real: 13).
+            const double u = std::clamp((f * dt - plants[p].to) / span, 0.0, 1.0);
+            out.ankle[size_t(f)].y += (clearance - highest) * 6.75 * u * (1 - u) * (1 - u);
         }
     }
     return out;
@@ -141,6 +143,22 @@ std::vector<double> smooth_upper(const std::vector<double>& v, int r) {
     }
     for (int f = 0; f < n; ++f) dil[size_t(f)] = std::max(dil[size_t(f)], v[size_t(f)]);
     return dil;
+}
+
+// A box average of radius r, twice (ends held): a cheap low-pass of about r / 1.2 frames' sigma.
+template <class T> std::vector<T> box_twice(std::vector<T> v, int r) {
+    const int n = int(v.size());
+    std::vector<T> tmp(v.size());
+    for (int pass = 0; pass < 2; ++pass) {
+        T sum = T(0.0);
+        for (int g = -r; g <= r; ++g) sum += v[size_t(std::clamp(g, 0, n - 1))];
+        for (int f = 0; f < n; ++f) {
+            tmp[size_t(f)] = sum / double(2 * r + 1);
+            sum += v[size_t(std::clamp(f + r + 1, 0, n - 1))] - v[size_t(std::clamp(f - r, 0, n - 1))];
+        }
+        v.swap(tmp);
+    }
+    return v;
 }
 
 } // namespace
@@ -181,13 +199,24 @@ PlantReport plant_feet(Motion& m, const DancerFootplan& plan, const PlantOptions
     std::nth_element(lows.begin(), lows.begin() + std::ptrdiff_t(lows.size() / 50), lows.end());
     const double ground = lows[lows.size() / 50];
 
-    // 2. Where the feet must be.
+    // 2. Where the feet must be, and how far that is from where the motion has them.
     FootTarget target[2];
+    double correction_sum = 0;
     for (int s = 0; s < 2; ++s) {
         std::vector<Plant> plants = plants_of(plan, Foot(s), (n - 1) * dt);
         hold_poses(plants, leg[s], toe_offset[s], ground, dt);
         target[s] = foot_targets(leg[s], plants, toe_offset[s], ground, o.min_clearance, dt);
+        for (const Plant& p : plants) {
+            const int a = std::max(0, int(std::ceil(p.from / dt - 1e-9))), b = std::min(n - 1, int(std::floor(p.to / dt + 1e-9)));
+            if (b < a) continue;
+            double worst = 0;
+            for (int f = a; f <= b; ++f) worst = std::max(worst, glm::length(p.ankle - leg[s][size_t(f)].ankle));
+            ++report.plants;
+            correction_sum += worst;
+            report.correction_max_cm = std::max(report.correction_max_cm, worst);
+        }
     }
+    if (report.plants > 0) report.correction_mean_cm = correction_sum / report.plants;
 
     // 3. The root follows the feet's mean horizontal correction, and drops where a leg cannot reach.
     std::vector<glm::dvec2> shift(static_cast<size_t>(n));
@@ -204,6 +233,14 @@ PlantReport plant_feet(Motion& m, const DancerFootplan& plan, const PlantOptions
             c += 0.5 * glm::dvec2(d.x, d.z);
         }
         shift[size_t(f)] = c;
+    }
+    // The shift follows the corrections low-passed: a swing whose example lands 20 cm off its
+    // footprint changes the mean correction by 10 cm within the swing's tenth of a second, a
+    // lurch of the pelvis (2000 cm/s²); the legs absorb the difference (and the drop below
+    // lets them reach).
+    shift = box_twice(shift, std::max(1, int(std::lround(kShiftSmoothing / dt))));
+    for (int f = 0; f < n; ++f) {
+        const glm::dvec2& c = shift[size_t(f)];
         for (int s = 0; s < 2; ++s) {
             const LegFrame& l = leg[s][size_t(f)];
             const glm::dvec3& goal = target[s].ankle[size_t(f)];

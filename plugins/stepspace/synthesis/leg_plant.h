@@ -11,8 +11,8 @@
 // continuous, lands exactly on f1 at the touch-down time, and nothing slides or dips through
 // the floor while planted.
 // A swing whose foot would stay lower than `min_clearance` above the ground (a step in place
-// whose example barely lifts the foot) gets a bump over the swing (1 - w^6, w from -1 to 1),
-// so the foot visibly leaves the floor and comes down onto it (not hovering) on the beat.
+// whose example barely lifts the foot) gets a bump over the swing (27/4 u (1 - u)², u from 0
+// to 1), so the foot visibly leaves the floor and comes down onto it at rest, on the beat.
 // The root is shifted by the mean of the two feet's horizontal corrections (half a swing
 // correction while the support foot needs none), and lowered where a leg would otherwise not
 // reach (a running maximum of the needed drop, then smoothed, so it never pops). Then each leg
@@ -29,6 +29,12 @@ namespace duet::stepspace {
 struct PlantReport {
     double max_miss = 0;     // cm: the largest distance between a solved ankle and its target
     double max_drop = 0;     // cm: the most the root was lowered for reach
+    // How far leg IK had to move each planted foot: per plant (a foot held still between a
+    // touch-down and its next lift-off), the largest distance over its frames between the
+    // blended motion's ankle and the held one; the mean and the largest over all plants. A
+    // placement of 0.000 cm says the IK hit its target, this says how far it had to pull.
+    int plants = 0;
+    double correction_mean_cm = 0, correction_max_cm = 0;
 };
 
 struct PlantOptions {
