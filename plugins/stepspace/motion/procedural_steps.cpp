@@ -28,8 +28,11 @@ glm::dquat about(const glm::dvec3& axis, double radians) { return glm::angleAxis
 // The world orientation that turns the skeleton's rest facing (+Z) to face `yaw`.
 glm::dquat facing(double yaw) { return about(kUp, yaw + M_PI / 2); }
 
-// Zero-phase exponential smoothing (forward then backward), for pelvis paths.
-void smooth(std::vector<double>& v, double alpha) {
+// Zero-phase exponential smoothing (forward then backward), for pelvis paths. `alpha` is the
+// per-frame gain at 30 fps; other frame rates get the gain with the same time constant, so a
+// clip made at 60 fps moves as the 30 fps one does (not with half the smoothing).
+void smooth(std::vector<double>& v, double alpha, double fps) {
+    alpha = 1 - std::pow(1 - alpha, 30.0 / fps);
     for (size_t i = 1; i < v.size(); ++i) v[i] = v[i - 1] + alpha * (v[i] - v[i - 1]);
     for (size_t i = v.size(); i-- > 1;) v[i - 1] = v[i] + alpha * (v[i - 1] - v[i]);
 }
@@ -61,13 +64,18 @@ constexpr double kHipYaw = 15 * kDeg, kHipRoll = 6 * kDeg;
 constexpr double kChestCounter = 0.5;
 // Trunk tilt: CMU hips->chest amplitude 3.9 deg forward, 4.2 deg to the side.
 constexpr double kTiltForward = 3.5 * kDeg, kTiltSide = 4 * kDeg, kLean = 3 * kDeg;
-// Heel-toe roll: CMU ankle->toe pitch amplitude 20.7 deg: toe-off (heel up, the toes bend and
-// stay flat), then heel strike (toe up) before the foot lands flat. The model rolls only while
-// the foot is in the air (planted feet stay flat, the known contacts), a third of the frames a
-// real foot rolls in, so its toe-off peaks as in walking (45 deg) for the measured amplitude to
-// come out near the real one; the heel strike stays small (14 deg): a foot that flattens from
-// further up slaps its toe down at touch-down (landing 100 cm/s at 24 deg in the main job).
-constexpr double kToeOff = 45 * kDeg, kHeelStrike = 14 * kDeg;
+// Heel-toe roll: CMU ankle->toe pitch amplitude 20.7 deg. The model rolls only while the foot
+// is in the air (planted feet stay flat: the known contacts, and the synthesis's leg plant holds
+// a planted foot at one orientation), a third of the frames a real foot rolls in: so its toe-off
+// (heel up, the toes bent and flat) peaks as in walking (45 deg) for the amplitude measured on
+// the main job's duets to come out near the real one (10 deg: short of it). No heel strike (toe
+// up) before the landing: a foot that flattens in the last frames of a swing slaps its toe down
+// at touch-down (the main job measured 62 / 91 cm/s vertical / horizontal with a 14 deg heel
+// strike, 52 / 84 without, seeds 3, 7, 11; CMU 12.6 / 24.5); a real heel strike flattens after
+// the touch-down, which a foot held flat while planted cannot do. (A longer toe-off, 40 deg
+// over 70 % of the swing, gives 11.3 deg and 53 / 66 cm/s, but more acceleration spikes at the
+// knees and a higher FID_k.)
+constexpr double kToeOff = 45 * kDeg, kToeOffShare = 0.55;
 // Elbows: CMU median 98 deg (never locked straight); a bend of 80 deg leaves 100 deg.
 constexpr double kElbowBend = 80 * kDeg, kElbowSwing = 12 * kDeg;
 // Free arms: CMU wrist speed relative to the chest, median 58 cm/s.
@@ -135,11 +143,11 @@ double swing_height(double u) {
     u = std::clamp(u, 0.0, 1.0);
     return u * u * (1 - u) * (1 - u) * (1 - u) / (0.16 * 0.216);
 }
-// Foot pitch (positive: toe down, heel up): toe-off in the first 55 %, heel strike after.
+// Foot pitch (positive: toe down, heel up): the toe-off, over the first kToeOffShare of the
+// swing, then flat for the landing.
 double swing_pitch(double u) {
-    if (u <= 0 || u >= 1) return 0;
-    if (u < 0.55) return figure::kToeOff * std::pow(std::sin(M_PI * u / 0.55), 2);
-    return -figure::kHeelStrike * std::pow(std::sin(M_PI * (u - 0.55) / 0.45), 2);
+    if (u <= 0 || u >= figure::kToeOffShare) return 0;
+    return figure::kToeOff * std::pow(std::sin(M_PI * u / figure::kToeOffShare), 2);
 }
 // How far the ankle must rise for a pitched foot to keep its sole above the floor: the ball
 // (under the toe joint) for toe-off, the heel for heel strike.
@@ -240,7 +248,7 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
             w = target;
             weight[size_t(f)] = w;
         }
-        smooth(weight, 0.35);
+        smooth(weight, 0.35, o.fps);
     }
 
     // 2. The pelvis: over the weighted foot, facing between the feet, low enough to reach.
@@ -258,9 +266,9 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
         const double yl = prev_yaw + wrap_angle(l.yaw - prev_yaw), yr = prev_yaw + wrap_angle(r.yaw - prev_yaw);
         yaw[size_t(f)] = prev_yaw = 0.5 * (yl + yr);
     }
-    smooth(px, 0.3);
-    smooth(pz, 0.3);
-    smooth(yaw, 0.3);
+    smooth(px, 0.3, o.fps);
+    smooth(pz, 0.3, o.fps);
+    smooth(yaw, 0.3, o.fps);
     // Height: the standing height, lowered where a leg could not reach its foot, then the knees'
     // down-up on every beat (lowest just after the touch-down, as the knee takes the weight).
     const double reach = 0.985 * (kThigh + kShin);
@@ -282,7 +290,7 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
         for (int f = 0; f < frames; ++f)
             for (int g = std::max(0, f - r); g <= std::min(frames - 1, f + r); ++g) low[size_t(f)] = std::min(low[size_t(f)], py[size_t(g)]);
         std::vector<double> sm = low;
-        smooth(sm, 0.4);
+        smooth(sm, 0.4, o.fps);
         for (int f = 0; f < frames; ++f) py[size_t(f)] = std::min(sm[size_t(f)], py[size_t(f)]);
     }
     // The down-up only lowers the hips, so the legs still reach; it fades in over the first beat.

@@ -6,7 +6,7 @@
 // (procedural_steps.cpp, namespace figure): the weight follows the stepping foot with a lag, the
 // knees give the hips a down-up of about 2 cm on every beat (two-bone leg IK, duet/two_bone.h),
 // Cuban hip motion (lateral shift, roll and yaw against the feet), a chest that counter-rotates
-// and tilts, a heel-toe roll (toe-off with the toes bent, heel strike), a low swing arc that
+// and tilts, a heel-toe roll (toe-off with the toes bent, then a flat landing), a low swing arc that
 // slows down before it lands, and free arms bent at the elbow that swing against the feet. A
 // style seed varies the amplitudes per dancer and per beat. Because the model places the
 // feet, the true contacts are known (the foot is flat wherever it is planted).

@@ -200,3 +200,46 @@ TEST_CASE("procedural body: the follower has her own style, every clip its own v
     CHECK(format_bvh(again.motion, 2) != format_bvh(him.motion, 2));
     CHECK(format_bvh(make_builtin_clips()[0].motion, 2) == format_bvh(him.motion, 2));
 }
+
+TEST_CASE("procedural body: the foot lands flat, its toe coming down slowly (no heel strike to slap it down)") {
+    ProceduralOptions o;
+    o.fps = 60;
+    for (const ProceduralClip& clip : make_builtin_clips(o)) {
+        CAPTURE(clip.name);
+        const Motion& m = clip.motion;
+        const Positions p = positions_of(m);
+        std::vector<double> toe_speed;
+        for (const Contact& c : clip.contacts) {
+            if (c.first < 12) continue;
+            const FootJoints j = find_foot_joints(m.skeleton, c.foot);
+            auto pitch = [&](int f) {
+                const glm::dvec3 d = p(f, j.toe) - p(f, j.ankle);
+                return std::atan2(d.y, std::hypot(d.x, d.z)) / kDeg;
+            };
+            const double flat = pitch(c.first);
+            // Over the swing the toe is never above its flat height relative to the ankle (no
+            // toe-up), and it is flat for the last 4 frames before the touch-down.
+            for (int f = c.first - 10; f < c.first; ++f) CHECK(pitch(f) <= flat + 0.5);
+            for (int f = c.first - 4; f < c.first; ++f) CHECK(pitch(f) == doctest::Approx(flat).epsilon(0.01));
+            // The toe's vertical speed over the last 3 frames (cm/s, central differences).
+            double v = 0;
+            for (int f = c.first - 3; f < c.first; ++f) v += std::abs(p(f + 1, j.toe).y - p(f - 1, j.toe).y) / (2 * m.frame_time) / 3;
+            toe_speed.push_back(v);
+        }
+        // 26 cm/s for these clips: the swing's height settles with a double zero at touch-down.
+        CHECK(median(toe_speed) < 30.0);
+    }
+}
+
+TEST_CASE("procedural body: a clip made at 60 fps moves as the 30 fps one (smoothing by time, not by frame)") {
+    ProceduralOptions slow, fast;
+    slow.fps = 30;
+    fast.fps = 60;
+    const ProceduralClip a = make_builtin_clips(slow)[0], b = make_builtin_clips(fast)[0];
+    REQUIRE(b.motion.frames() == 2 * a.motion.frames() - 1);
+    const Positions pa = positions_of(a.motion), pb = positions_of(b.motion);
+    const int hips = a.motion.skeleton.index("Hips");
+    double worst = 0;
+    for (int f = 0; f < a.motion.frames(); ++f) worst = std::max(worst, glm::length(pa(f, hips) - pb(2 * f, hips)));
+    CHECK(worst < 0.3);  // cm; smoothing by frame put the 60 fps hips up to 3.9 cm off the 30 fps path
+}
