@@ -76,6 +76,8 @@ constexpr double kTiltForward = 3.5 * kDeg, kTiltSide = 4 * kDeg, kLean = 3 * kD
 // over 70 % of the swing, gives 11.3 deg and 53 / 66 cm/s, but more acceleration spikes at the
 // knees and a higher FID_k.)
 constexpr double kToeOff = 45 * kDeg, kToeOffShare = 0.55;
+// Feet touch down still moving down a little: CMU landing speed, vertical median 12.6 cm/s.
+constexpr double kLandingSpeed = 12.6;
 // Elbows: CMU median 98 deg (never locked straight); a bend of 80 deg leaves 100 deg.
 constexpr double kElbowBend = 80 * kDeg, kElbowSwing = 12 * kDeg;
 // Free arms: CMU wrist speed relative to the chest, median 58 cm/s.
@@ -143,6 +145,14 @@ double swing_height(double u) {
     u = std::clamp(u, 0.0, 1.0);
     return u * u * (1 - u) * (1 - u) * (1 - u) / (0.16 * 0.216);
 }
+// Height (cm) of a last, slow descent onto the floor: a real foot does not hover to a stop but
+// still comes down at about 13 cm/s (CMU landing speed, vertical median 12.6 cm/s) when it lands,
+// so it is not at rest until the touch-down (the frame before it, 1-2 mm up, is not yet).
+// u^2 (1 - u) has slope -1 at u = 1: times the speed and the swing's duration.
+double landing_descent(double u, double swing_seconds) {
+    u = std::clamp(u, 0.0, 1.0);
+    return figure::kLandingSpeed * swing_seconds * u * u * (1 - u);
+}
 // Foot pitch (positive: toe down, heel up): the toe-off, over the first kToeOffShare of the
 // swing, then flat for the landing.
 double swing_pitch(double u) {
@@ -187,7 +197,10 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
     for (size_t i = 0; i < plan.size(); ++i) {
         const PlannedStep& p = plan[i];
         if (p.foot != 0 && p.foot != 1) continue;
-        const double touch = (o.lead_in_beats + double(i) + 1) * o.beat;
+        // On a frame: a clip can only show the foot at rest at a frame, and the synthesis puts
+        // that frame on the plan's beat; a touch-down between two frames would be shown up to a
+        // frame late, the last part of the landing smeared over the frame before.
+        const double touch = std::round((o.lead_in_beats + double(i) + 1) * o.beat * o.fps) / o.fps;
         const FootPlacement support = current[1 - p.foot];
         const FootPlacement to = from_relative(support, {p.x, p.z, wrap_angle(p.rot * kDeg)});
         events.push_back({p.foot, current[p.foot], to, touch - o.swing * o.beat, touch});
@@ -224,7 +237,7 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
                 foot_at[s][size_t(f)] = {ev.from.x + sh * (ev.to.x - ev.from.x), ev.from.z + sh * (ev.to.z - ev.from.z),
                                          wrap_angle(ev.from.yaw + sh * wrap_angle(ev.to.yaw - ev.from.yaw))};
                 foot_pitch[s][size_t(f)] = swing_pitch(u);
-                foot_lift[s][size_t(f)] = o.lift * swing_height(u) + sole_raise(foot_pitch[s][size_t(f)]);
+                foot_lift[s][size_t(f)] = o.lift * swing_height(u) + landing_descent(u, ev.touch - ev.lift) + sole_raise(foot_pitch[s][size_t(f)]);
                 planted[s][size_t(f)] = 0;
             }
         }

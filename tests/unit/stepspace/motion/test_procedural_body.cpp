@@ -226,8 +226,9 @@ TEST_CASE("procedural body: the foot lands flat, its toe coming down slowly (no 
             for (int f = c.first - 3; f < c.first; ++f) v += std::abs(p(f + 1, j.toe).y - p(f - 1, j.toe).y) / (2 * m.frame_time) / 3;
             toe_speed.push_back(v);
         }
-        // 26 cm/s for these clips: the swing's height settles with a double zero at touch-down.
-        CHECK(median(toe_speed) < 30.0);
+        // 32 cm/s for these clips: the swing's height settles with a double zero at touch-down,
+        // plus the last descent at the CMU landing speed (12.6 cm/s).
+        CHECK(median(toe_speed) < 40.0);
     }
 }
 
@@ -235,6 +236,7 @@ TEST_CASE("procedural body: a clip made at 60 fps moves as the 30 fps one (smoot
     ProceduralOptions slow, fast;
     slow.fps = 30;
     fast.fps = 60;
+    slow.beat = fast.beat = 1.0 / 3;  // 180 bpm: the touch-downs fall on frames at both rates
     const ProceduralClip a = make_builtin_clips(slow)[0], b = make_builtin_clips(fast)[0];
     REQUIRE(b.motion.frames() == 2 * a.motion.frames() - 1);
     const Positions pa = positions_of(a.motion), pb = positions_of(b.motion);
