@@ -3,6 +3,7 @@
 
 #include "duet/bvh.h"
 #include "evaluate.h"
+#include "naturalness.h"
 #include "duet/footplan_convert.h"
 #include "test_plans.h"
 #include "step_database.h"
@@ -167,4 +168,48 @@ TEST_CASE("synthesis with the CMU salsa clips, leader clips for the leader and f
     check_goals(el, fr.footplan.leader, leader.frame_time);
     check_goals(ep, fr.footplan.partner, partner.frame_time);
     CHECK(c.trunk_min_cm >= 20);
+}
+
+// Issue 15's naturalness figures of a built-in duet against the CMU couples 01-08: the goals
+// the built-in steps reach are asserted; the ones they do not reach yet are held at today's
+// figures with a margin, so that a change making them worse fails (the goal in the comment).
+TEST_CASE("naturalness of a built-in duet against the CMU couples" * doctest::test_suite("needs_mocap")) {
+    const std::string dir = test::require_shared("mocap/cmu_60_08_salsa_leader.bvh") + "/mocap/";
+    std::vector<Motion> clips;
+    for (int i = 1; i <= 8; ++i) {
+        clips.push_back(read_bvh(dir + "cmu_60_0" + std::to_string(i) + "_salsa_leader.bvh"));
+        clips.push_back(read_bvh(dir + "cmu_61_0" + std::to_string(i) + "_salsa_follower.bvh"));
+    }
+    std::vector<Couple> reference;
+    for (size_t i = 0; i < 8; ++i) reference.push_back({&clips[2 * i], &clips[2 * i + 1]});
+    const StepDatabase db = builtin_database();
+    for (uint64_t seed : {3, 11}) {
+        INFO("plan seed " << seed);
+        const Job job = make_job(128, seed);
+        const FootplanResult fr = make_footplans(job.plan, job.song, {});
+        const Motion leader = synthesize(fr.footplan.leader, db, {});
+        const Motion partner = synthesize(fr.footplan.partner, db, {});
+        const NaturalnessFigures f = measure_naturalness(std::vector<Couple>{{&leader, &partner}}, reference).couple;
+        MESSAGE("built-in duet, plan seed " << seed << ": FID_k " << f.fid_k << " FID_g " << f.fid_g << " FID_i " << f.fid_i << ", landing "
+                                           << f.landing_vertical_cm_s << " / " << f.landing_horizontal_cm_s << " cm/s, hips per step "
+                                           << f.hips_range_per_step_cm << " cm, roll " << f.foot_pitch_amp_deg << " deg, elbows locked "
+                                           << f.elbow_locked_fraction << ", wrists " << f.wrist_speed_cm_s << " cm/s, copies "
+                                           << f.copied_snippet_fraction << ", mirror " << f.mirror_rms_cm << " cm, hips acc p99 "
+                                           << f.hips_accel_p99_cm_s2 << ", spikes " << f.accel_spike_fraction);
+        // Goals met.
+        CHECK(f.hips_range_per_step_cm >= 1.2);
+        CHECK(f.hips_range_per_step_cm <= 3.5);
+        CHECK(f.elbow_locked_fraction <= 0.05);
+        CHECK(f.wrist_speed_cm_s >= 30);
+        CHECK(f.mirror_rms_cm >= 10);
+        CHECK(f.hips_accel_p99_cm_s2 <= 1050);
+        CHECK(f.trunk_tilt_forward_deg >= 2);  // CMU 3.9 deg
+        CHECK(f.trunk_tilt_side_deg >= 2);     // CMU 4.2 deg
+        // Not yet: today's figures with a margin (goals: landing <= 25 / 35 cm/s, roll >= 12 deg,
+        // spikes <= 2 %; the old heel strike landed at 62 / 91 cm/s).
+        CHECK(f.landing_vertical_cm_s <= 70);
+        CHECK(f.landing_horizontal_cm_s <= 75);
+        CHECK(f.foot_pitch_amp_deg >= 8);
+        CHECK(f.accel_spike_fraction <= 0.25);
+    }
 }
