@@ -197,10 +197,7 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
     for (size_t i = 0; i < plan.size(); ++i) {
         const PlannedStep& p = plan[i];
         if (p.foot != 0 && p.foot != 1) continue;
-        // On a frame: a clip can only show the foot at rest at a frame, and the synthesis puts
-        // that frame on the plan's beat; a touch-down between two frames would be shown up to a
-        // frame late, the last part of the landing smeared over the frame before.
-        const double touch = std::round((o.lead_in_beats + double(i) + 1) * o.beat * o.fps) / o.fps;
+        const double touch = (o.lead_in_beats + double(i) + 1) * o.beat;
         const FootPlacement support = current[1 - p.foot];
         const FootPlacement to = from_relative(support, {p.x, p.z, wrap_angle(p.rot * kDeg)});
         events.push_back({p.foot, current[p.foot], to, touch - o.swing * o.beat, touch});
