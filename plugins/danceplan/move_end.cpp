@@ -30,10 +30,12 @@ std::string degrees(double d) { return format_number(std::round(d * 10) / 10 + 0
 
 MoveEnd move_end(const Move& move) {
     Foot feet[2] = {{0, -kStanceWidth / 2, 0}, {0, kStanceWidth / 2, 0}};
+    auto take = [&](const PlanStep& s) {
+        if (s.foot == kFootLeft || s.foot == kFootRight) feet[s.foot] = place(feet[1 - s.foot], s.x, s.z, s.rot);
+    };
     for (int b = 1; b <= move.beats; ++b) {
-        const PlanStep s = resolve_step(move, b);
-        if (s.foot != kFootLeft && s.foot != kFootRight) continue;
-        feet[s.foot] = place(feet[1 - s.foot], s.x, s.z, s.rot);
+        take(resolve_step(move, b));
+        if (const auto half = resolve_and_step(move, b)) take(*half);  // the step on the "and" (Beat="3.5")
     }
     MoveEnd e;
     e.x = (feet[0].x + feet[1].x) / 2;

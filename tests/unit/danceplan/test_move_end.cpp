@@ -71,3 +71,14 @@ TEST_CASE("pair_problem: a place change needs her place change too") {
     // A spin returns: any basic goes with it.
     CHECK_FALSE(pair_problem(*salsa().leader("HookTurn"), *salsa().partner("SuzieQ_P"), kPartnerDistance, "r.xml:1"));
 }
+
+TEST_CASE("move_end counts the steps on the \"and\": a turn finished on a half beat is whole") {
+    // The third turning step falls on 2.5: without it the move would end at -240 degrees.
+    const MoveSet m = one_move("<Step Foot=\"1\" DirX=\"0\" DirZ=\"1\" Rot=\"-120\" Beat=\"1\" />\n"
+                               "<Step Foot=\"0\" DirX=\"0\" DirZ=\"-1\" Rot=\"-120\" Beat=\"2\" />\n"
+                               "<Step Foot=\"1\" DirX=\"0\" DirZ=\"1\" Rot=\"-120\" Beat=\"2.5\" />\n"
+                               "<Step Foot=\"0\" DirX=\"0\" DirZ=\"-1\" Rot=\"0\" Beat=\"4\" />\n");
+    REQUIRE(m.moves.size() == 1);
+    CHECK(move_end(m.moves[0]).yaw == doctest::Approx(-360));
+    CHECK_FALSE(turn_problem(m.moves[0], m.path));
+}
