@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The window's sound on this machine: the audio drivers' own lines ("ALSA lib ...") reach
 # standard error only under DUET_LOG=debug; otherwise the viewer says in one line what it plays
-# or that it runs silent (plugins/viewer/quiet_drivers.cpp).
+# or that it runs silent, through the host log (plugins/viewer/quiet_drivers.cpp, duet/plugin_log.h).
 #   quiet_audio.sh DUET_EXE SOURCE_DIR
 set -euo pipefail
 duet=$1
@@ -17,8 +17,8 @@ viewer.show { leader = viewer.mannequin { seconds = 1 }, song = song, close_afte
 LUA
 xvfb-run -a "$duet" "$tmp/show.lua" > /dev/null 2> "$tmp/quiet.err" || { cat "$tmp/quiet.err"; fail "the window failed"; }
 DUET_LOG=debug xvfb-run -a "$duet" "$tmp/show.lua" > /dev/null 2> "$tmp/debug.err" || fail "the window failed under DUET_LOG=debug"
-grep -v "^viewer: " "$tmp/quiet.err" && fail "lines other than the viewer's on standard error (above)"
-[ "$(grep -c "no audio device\|^viewer: playing" "$tmp/quiet.err")" -eq 1 ] ||
+grep -v "^duet: info: viewer: " "$tmp/quiet.err" && fail "lines other than the viewer's on standard error (above)"
+[ "$(grep -c "no audio device\|^duet: info: viewer: playing" "$tmp/quiet.err")" -eq 1 ] ||
   fail "not one line about the sound: $(cat "$tmp/quiet.err")"
 # Where the drivers do speak (no sound card: ALSA), DUET_LOG=debug lets them.
 if grep -q "no audio device" "$tmp/quiet.err" && ! grep -q "^ALSA lib" "$tmp/debug.err"; then
