@@ -2,8 +2,10 @@
 //
 // A hand's IK is on over spans of time. The weight rises and falls with a smoothstep over a
 // blend window centred on each switch (so a switch stays on its beat); a span shorter than the
-// window never reaches full weight. With a window of 0 the weight is a step (the thesis'
-// behaviour, which pops).
+// window never reaches full weight. Where one span ends as the next begins with another target or
+// grip (a change of hold), the hand lets go over the window before the switch and takes the new
+// hold over the window after it, so it never jumps from one contact point to the other. With a
+// window of 0 the weight is a step (the thesis' behaviour, which pops).
 #pragma once
 
 #include "duet/danceplan.h"

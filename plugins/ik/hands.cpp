@@ -29,6 +29,7 @@ constexpr double kBackDepth = 10;              // cm from the chest joint to the
 constexpr double kClearance = 5;               // cm an arm keeps from a head or a trunk (the report's measure)
 constexpr double kHeadRadius = 10, kTrunkRadius = 12;  // cm: a head ball, a trunk capsule about hips -> neck
 constexpr double kTurnWindow = 0.5;            // s: the heading change that says "turning" is taken over this
+constexpr double kMaxContactSpeed = 300;      // cm/s: how fast a joined pair's contact point may move (a brisk lead)
 constexpr double kTurnFrom = 60 * kDeg;         // heading change over the window where a turn starts to count
 constexpr double kLeanFrom = 0.93;             // share of both arms' reach beyond which the clavicles lean
 constexpr double kClavicleMax = 30 * kDeg;      // the most a clavicle turns toward the partner
@@ -196,6 +197,8 @@ struct Hand {
     glm::dvec3 elbow_dir{0.0};       // ... where the elbow went (unit, from the shoulder), blended or animated
     int solved_frame = -10;          // the last frame solved under limits ...
     double swivel_offset = 0;        // ... and how far the limits turned the animated swivel there
+    int contact_frame = -10;         // the last frame this (leader's) hand was joined ...
+    glm::dvec3 contact{0.0};         // ... and where the pair's contact point was then
 };
 
 // A wanted hand orientation (world): the hand's axis, its palm normal, and where along the hand
@@ -851,6 +854,13 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
             Grip grip = h.target.grip;
             glm::dvec3 contact = 0.5 * (mine + theirs);
             if (grip == Grip::Closed) contact = closed_contact(hl, hp);
+            // Joined hands move with the dancers, not with a wrist the example swings round in a
+            // turn or a pass: the contact point moves at most kMaxContactSpeed from its last frame.
+            if (hl.contact_frame == f - 1) {
+                const glm::dvec3 d = contact - hl.contact;
+                const double step = glm::length(d), max_step = kMaxContactSpeed * leader.frame_time;
+                if (step > max_step) contact = hl.contact + d * (max_step / step);
+            }
             HandGoal goal[2];
             glm::dvec3 off[2] = {glm::dvec3(0.0), glm::dvec3(0.0)};
             // Two rounds: the goals (fingers toward the other) depend a little on the contact.
@@ -884,6 +894,7 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
             }
             if (leaned[0]) il.clavicle = clavicle[0], il.has_clavicle = true;
             if (leaned[1]) ip.clavicle = clavicle[1], ip.has_clavicle = true;
+            hl.contact = contact, hl.contact_frame = f;
             blend_into(hl, f, il, w, report);
             blend_into(hp, f, ip, w, report);
             if (w >= 1) held.push_back({int(&hl - hands), int(&hp - hands), {goal[0].along, goal[1].along}, grip});
