@@ -49,6 +49,24 @@ TEST_CASE("blend: a span shorter than the window never reaches full weight, and 
     CHECK(span_at(spans, 1.5, 0.2)->target == "Shoulder");
 }
 
+TEST_CASE("blend: a change of hold lets go before the switch and takes the new hold after it") {
+    std::vector<HandSpan> spans;
+    add_span(spans, 1.0, 2.0, "Opposite", duet::Grip::Palm);
+    add_span(spans, 2.0, 3.0, "Opposite", duet::Grip::Closed);  // touching, another grip: two spans
+    REQUIRE(spans.size() == 2);
+    const double blend = 0.2;
+    CHECK(ik_weight(spans, 1.5, blend) == 1);
+    CHECK(ik_weight(spans, 1.8, blend) == 1);    // full until the window before the switch
+    CHECK(ik_weight(spans, 1.9, blend) == doctest::Approx(0.5));
+    CHECK(ik_weight(spans, 2.0, blend) == doctest::Approx(0).epsilon(1e-9));  // let go on the switch: no contact jumps
+    CHECK(ik_weight(spans, 2.1, blend) == doctest::Approx(0.5));
+    CHECK(span_at(spans, 2.1, blend)->grip == duet::Grip::Closed);
+    CHECK(ik_weight(spans, 2.2, blend) == 1);
+    // The outer ends keep their windows centred on the switch.
+    CHECK(ik_weight(spans, 1.0, blend) == doctest::Approx(0.5));
+    CHECK(ik_weight(spans, 3.0, blend) == doctest::Approx(0.5));
+}
+
 TEST_CASE("keys: the plan's IK states become spans per dancer and hand") {
     duet::DancePlan plan;
     plan.beats_per_second = 2;  // a beat every 0.5 s from beat 1 at 0
