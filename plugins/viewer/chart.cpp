@@ -1,6 +1,8 @@
 // chart.cpp: laying out the chart's panels.
 #include "chart.h"
 
+#include "duet/text.h"
+
 #include "chart_overview.h"
 
 #include "duet/error.h"
@@ -220,12 +222,10 @@ Drawing page(const DancePlan& plan, const Footprints& prints, const Layout& l, c
     return d;
 }
 
-std::string lower_extension(const std::string& path) {
-    auto dot = path.rfind('.');
-    auto slash = path.rfind('/');
-    std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot);
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
+// ".svg", ".PNG" -> ".svg", ".png": the dot too, as the page paths keep it ("" when there is none).
+std::string dotted_extension(const std::string& path) {
+    const std::string ext = extension_of(path);
+    return ext.empty() ? "" : "." + ext;
 }
 
 } // namespace
@@ -261,14 +261,14 @@ std::vector<Drawing> chart_pages(const DancePlan& plan, const Footprints& prints
 }
 
 std::string chart_page_path(const std::string& path, int page, const std::string& tag) {
-    std::string ext = lower_extension(path);
+    std::string ext = dotted_extension(path);
     std::string stem = path.substr(0, path.size() - ext.size());
     if (!tag.empty()) return stem + "-" + tag + path.substr(stem.size());
     return page <= 1 ? path : stem + "-" + std::to_string(page) + path.substr(stem.size());
 }
 
 std::vector<std::string> write_chart(const DancePlan& plan, const Footprints& prints, const std::string& path, const ChartOptions& o) {
-    std::string ext = lower_extension(path);
+    std::string ext = dotted_extension(path);
     if (ext != ".svg" && ext != ".png") throw Error(path + ": unknown chart type '" + ext + "' (expected one of: .svg, .png)");
     Layout l = layout(plan, prints, o);
     size_t n = page_count(l, o);
