@@ -1,2 +1,3 @@
-# bench_midi: load, tempo map and beat grid of a 3 MB, million-event file (goal: 50 ms or less).
-duet_add_benchmark(bench_midi SOURCES bench_midi.cpp LIBS duet_midi_core)
+# The midi plug-in's two parts (plugins/midi/midi, plugins/midi/audio), as tests/unit/midi.
+add_subdirectory(midi)
+add_subdirectory(audio)

@@ -1,1 +1,3 @@
-duet_add_benchmark(bench_stepspace SOURCES bench_stepspace.cpp LIBS duet_stepspace_core)
+# The stepspace plug-in's two parts (plugins/stepspace/motion, plugins/stepspace/synthesis), as tests/unit/stepspace.
+add_subdirectory(motion)
+add_subdirectory(synthesis)

@@ -1,0 +1,1 @@
+duet_add_benchmark(bench_stepspace SOURCES bench_stepspace.cpp LIBS duet_stepspace_core)
