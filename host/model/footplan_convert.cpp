@@ -160,9 +160,9 @@ void neutral_stance(double x, double z, double yaw, double width, FootPlacement&
 FootplanResult make_footplans(const DancePlan& plan, const Song& song, const FootplanOptions& o) {
     if (!(o.stance_ratio > 0 && o.stance_ratio < 1))
         throw Error("footplans: stance_ratio " + std::to_string(o.stance_ratio) + " (expected a number between 0 and 1, exclusive)");
-    if (!(o.distance >= 0) || !std::isfinite(o.distance))
+    if (!(o.distance >= 0 && o.distance < 1e6))  // 10 km: no dance floor is wider
         throw Error("footplans: distance " + std::to_string(o.distance) + " (expected a distance in cm, 0 or more)");
-    if (!(o.stance_width > 0) || !std::isfinite(o.stance_width))
+    if (!(o.stance_width > 0 && o.stance_width < 1e4))
         throw Error("footplans: stance_width " + std::to_string(o.stance_width) + " (expected a positive width in cm)");
     int last_beat = 0;
     for (const PlanBeat& b : plan.beats) {

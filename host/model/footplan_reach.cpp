@@ -1,6 +1,8 @@
 // Held hands out of reach (duet/footplan_reach.h).
 #include "duet/footplan_reach.h"
 
+#include "duet/error.h"
+
 #include <cmath>
 #include <map>
 
@@ -19,6 +21,8 @@ std::map<int, std::pair<double, double>> centres(const DancerFootplan& fp) {
 } // namespace
 
 std::vector<ReachWarning> held_out_of_reach(const DancePlan& plan, const Footplan& footplan, double reach) {
+    if (!(reach > 0 && reach < 1e6))
+        throw Error("footplans: reach " + std::to_string(reach) + " (expected a positive distance in cm)");
     std::vector<ReachWarning> out;
     const auto leader = centres(footplan.leader), partner = centres(footplan.partner);
     bool open = false;  // the last warning may grow (no beat within reach since; beats without a step do not count)

@@ -94,11 +94,7 @@ int w_footplans(lua_State* L) {
             o.stance_width = opt.number("stance_width", o.stance_width);
             o.correct_drift = opt.boolean("correct_drift", o.correct_drift);
             reach = opt.number("reach", reach);
-            if (!(reach > 0 && reach < 1e6)) opt.fail("reach", "a positive distance in cm");
-            if (!(o.stance_ratio > 0 && o.stance_ratio < 1)) opt.fail("stance_ratio", "a number between 0 and 1, exclusive");
-            if (!(o.distance >= 0 && o.distance < 1e6)) opt.fail("distance", "a distance in cm, 0 or more");
-            if (!(o.stance_width > 0 && o.stance_width < 1e4)) opt.fail("stance_width", "a positive width in cm");
-        }
+        }  // the ranges are the domain's (make_footplans, held_out_of_reach)
         FootplanResult r = make_footplans(*plan, *song, o);
         const std::vector<ReachWarning> far = held_out_of_reach(*plan, r.footplan, reach);
         lua::push_object(L, std::make_shared<DancerFootplan>(std::move(r.footplan.leader)));

@@ -22,6 +22,7 @@
 
 #include "duet/luax.h"
 
+#include <climits>
 #include <cmath>
 
 namespace duet::stepspace {
@@ -81,13 +82,12 @@ int w_synthesize(lua_State* L) {
             lua::Options o(L, 3, "stepspace.synthesize", {"fps", "seed", "role", "candidates", "continuity", "variety", "timing_weight",
                                                           "fit_weight", "max_stretch", "min_clearance", "repetition", "blend_time", "max_squeeze"});
             so.fps = o.number("fps", so.fps);
-            if (!(so.fps > 0 && so.fps <= 1000)) o.fail("fps", "frames per second in (0, 1000]");
             const long long seed = o.integer("seed", 0);
-            if (seed < 0) o.fail("seed", "an integer, 0 or more");
+            if (seed < 0) o.fail("seed", "an integer, 0 or more");  // a Lua integer, before it becomes a uint64_t
             so.seed = uint64_t(seed);
             if (o.has("role")) so.role = o.choice("role", "leader", {"leader", "partner"});
             const long long k = o.integer("candidates", so.candidates);
-            if (k < 1 || k > 1000) o.fail("candidates", "an integer from 1 to 1000");
+            if (k < INT_MIN || k > INT_MAX) o.fail("candidates", "an integer from 1 to 1000");  // before it becomes an int
             so.candidates = int(k);
             so.continuity = o.number("continuity", so.continuity);
             so.variety = o.number("variety", so.variety);
@@ -97,13 +97,9 @@ int w_synthesize(lua_State* L) {
             so.min_clearance = o.number("min_clearance", so.min_clearance);
             so.repetition = o.number("repetition", so.repetition);
             so.max_squeeze = o.number("max_squeeze", so.max_squeeze);
-            if (!(so.max_squeeze >= 1)) o.fail("max_squeeze", "a number, 1 or more");
             so.blend_time = o.number("blend_time", so.blend_time);
-            if (!(so.blend_time >= 0 && so.blend_time <= 5)) o.fail("blend_time", "seconds from 0 to 5");
-            for (const char* key : {"continuity", "variety", "timing_weight", "fit_weight", "min_clearance", "repetition"})
-                if (!(o.number(key, 0) >= 0)) o.fail(key, "a number, 0 or more");
-            if (!(so.max_stretch >= 1)) o.fail("max_stretch", "a number, 1 or more");
         }
+        so.validate();  // the ranges are the domain's (synthesis.h)
         SynthesisReport report;
         auto motion = std::make_shared<Motion>(synthesize(*fp, *db, so, &report));
         lua::push_object(L, std::move(motion));

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 
@@ -276,15 +277,26 @@ private:
 
 } // namespace
 
+void SynthesisOptions::validate() const {
+    auto fail = [](const char* field, double value, const char* expected) {
+        char shown[32];
+        std::snprintf(shown, sizeof shown, "%g", value);
+        throw Error(std::string("synthesize: ") + field + " " + shown + " (expected " + expected + ")");
+    };
+    if (!(fps > 0 && fps <= 1000)) fail("fps", fps, "frames per second, 0 < fps <= 1000");
+    if (candidates < 1 || candidates > 1000) fail("candidates", candidates, "an integer from 1 to 1000");
+    const std::pair<const char*, double> weights[] = {{"continuity", continuity},       {"variety", variety},
+                                                      {"timing_weight", timing_weight}, {"fit_weight", fit_weight},
+                                                      {"min_clearance", min_clearance}, {"repetition", repetition}};
+    for (const auto& [field, value] : weights)
+        if (!(value >= 0)) fail(field, value, "a number, 0 or more");
+    if (!(max_stretch >= 1)) fail("max_stretch", max_stretch, "a number, 1 or more");
+    if (!(max_squeeze >= 1)) fail("max_squeeze", max_squeeze, "a number, 1 or more");
+    if (!(blend_time >= 0 && blend_time <= 5)) fail("blend_time", blend_time, "seconds from 0 to 5");
+}
+
 Motion synthesize(const DancerFootplan& plan, const StepDatabase& db, const SynthesisOptions& o, SynthesisReport* report) {
-    if (!(o.fps > 0 && o.fps <= 1000)) throw Error("synthesize: fps " + std::to_string(o.fps) + " (expected 0 < fps <= 1000)");
-    if (o.candidates < 1) throw Error("synthesize: candidates " + std::to_string(o.candidates) + " (expected 1 or more)");
-    if (!(o.max_stretch >= 1)) throw Error("synthesize: max_stretch " + std::to_string(o.max_stretch) + " (expected 1 or more)");
-    if (!(o.max_squeeze >= 1)) throw Error("synthesize: max_squeeze " + std::to_string(o.max_squeeze) + " (expected 1 or more)");
-    if (!(o.continuity >= 0) || !(o.variety >= 0) || !(o.timing_weight >= 0) || !(o.fit_weight >= 0) || !(o.min_clearance >= 0) ||
-        !(o.repetition >= 0) || !(o.blend_time >= 0 && o.blend_time <= 5))
-        throw Error("synthesize: continuity, variety, timing_weight, fit_weight, min_clearance and repetition must be 0 or more, "
-                    "blend_time 0 to 5 s");
+    o.validate();
     if (db.size() == 0) throw Error("synthesize: the step database is empty (expected example steps)");
     if (!(plan.duration >= 0) || plan.duration > 24 * 3600)
         throw Error("synthesize: footplan duration " + std::to_string(plan.duration) + " s (expected 0 to 24 hours)");

@@ -51,6 +51,10 @@ struct SynthesisOptions {
     double min_clearance = 4;    // cm a swinging foot rises at least (leg_plant.h)
     double repetition = 0.5;     // added cost per earlier use of the same example step
     double blend_time = 0.6;     // s over which a transition's offset decays (inertialized)
+
+    // The one place the ranges are checked (synthesize() and the Lua binding call it): throws
+    // duet::Error naming the first field out of range, its value and what was expected.
+    void validate() const;
 };
 
 struct ChosenStep {

@@ -145,6 +145,21 @@ TEST_CASE("bad synthesis options are refused") {
     o.fps = 0;
     CHECK_THROWS_WITH_AS(synthesize(fr.footplan.leader, builtin_database(), o), doctest::Contains("fps"), Error);
     CHECK_THROWS_WITH_AS(synthesize(fr.footplan.leader, StepDatabase{}), doctest::Contains("empty"), Error);
+    // Each range in one place (SynthesisOptions::validate, used by the Lua binding too), named.
+    struct Case { void (*set)(SynthesisOptions&); const char* message; };
+    const Case cases[] = {
+        {[](SynthesisOptions& x) { x.fps = 2000; }, "synthesize: fps 2000 (expected frames per second, 0 < fps <= 1000)"},
+        {[](SynthesisOptions& x) { x.candidates = 1001; }, "synthesize: candidates 1001 (expected an integer from 1 to 1000)"},
+        {[](SynthesisOptions& x) { x.repetition = -1; }, "synthesize: repetition -1 (expected a number, 0 or more)"},
+        {[](SynthesisOptions& x) { x.max_squeeze = 0.5; }, "synthesize: max_squeeze 0.5 (expected a number, 1 or more)"},
+        {[](SynthesisOptions& x) { x.blend_time = 6; }, "synthesize: blend_time 6 (expected seconds from 0 to 5)"},
+    };
+    for (const Case& c : cases) {
+        SynthesisOptions x;
+        c.set(x);
+        CHECK_THROWS_WITH_AS(x.validate(), c.message, Error);
+    }
+    CHECK_NOTHROW(SynthesisOptions{}.validate());
 }
 
 TEST_CASE("synthesis with the CMU salsa clips, leader clips for the leader and follower clips for the partner" * doctest::test_suite("needs_mocap")) {
