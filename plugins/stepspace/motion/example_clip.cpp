@@ -79,19 +79,29 @@ void ExampleClip::sample(double time, bool mirrored, LocalPose& out) const {
     }
 }
 
-int ExampleClip::rest_onset(int frame, Foot foot, int max_back) const {
+int ExampleClip::rest_onset(int frame, Foot foot, int max_back, int max_forward) const {
     const Motion& m = *motion_;
+    const int n = m.frames();
     const FootJoints j = find_foot_joints(m.skeleton, foot);
     auto points = [&](int f) {
-        const WorldPose w = m.world_pose(std::clamp(f, 0, m.frames() - 1));
+        const WorldPose w = m.world_pose(std::clamp(f, 0, n - 1));
         const glm::dvec3 toe = j.toe >= 0 ? w.positions[size_t(j.toe)] : end_site_position(m.skeleton, w, j.ankle);
         return std::pair{w.positions[size_t(j.ankle)], toe};
     };
-    const auto rest = points(frame + 2);
+    auto near = [](const std::pair<glm::dvec3, glm::dvec3>& a, const std::pair<glm::dvec3, glm::dvec3>& b) {
+        return glm::length(a.first - b.first) <= 0.05 && glm::length(a.second - b.second) <= 0.05;
+    };
+    // Where the foot stands: two frames after `frame`, or (a foot still coming down there) the
+    // first later frame it holds for a frame, at most `max_forward` frames on.
+    int ref = std::min(frame + 2, n - 1);
+    while (ref < std::min(frame + 2 + max_forward, n - 1) && !near(points(ref), points(ref + 1))) ++ref;
+    const auto rest = points(ref);
+    if (!near(points(ref), points(ref + 1))) return frame;  // never at rest: as detected
     int f = frame;
+    while (f < ref && !near(points(f), rest)) ++f;
+    if (f > frame) return f;  // detected early: the foot comes to rest later
     for (int back = 0; back < max_back && f > 0; ++back) {
-        const auto p = points(f - 1);
-        if (glm::length(p.first - rest.first) > 0.05 || glm::length(p.second - rest.second) > 0.05) break;
+        if (!near(points(f - 1), rest)) break;
         --f;
     }
     return f;

@@ -26,11 +26,14 @@ public:
     const Motion& motion() const { return *motion_; }
     // The pose at `time` seconds of the clip, in the output skeleton's joint order.
     void sample(double time, bool mirrored, LocalPose& out) const;
-    // The first frame, going back from `frame` at most `max_back` frames, from which `foot` of
-    // the unmirrored clip is at rest (ankle and toe within 0.05 cm of where they are two frames
-    // after `frame`). Footstep detection, a central difference of speeds, can place a
-    // touch-down a frame after the foot stopped; noisy captures are left as detected.
-    int rest_onset(int frame, Foot foot, int max_back = 3) const;
+    // The frame from which `foot` of the unmirrored clip is at rest (ankle and toe within
+    // 0.05 cm of where they stand once still), near a detected touch-down `frame`: at most
+    // `max_back` frames before it or `max_forward` after. Footstep detection, a central
+    // difference of horizontal speeds, can place a touch-down a frame after the foot stopped,
+    // or frames before it (a foot that has nearly stopped moving forward but is still 2 cm up
+    // and coming down: the built-in mambo's back step, detected two frames early); noisy
+    // captures, never at rest, are left as detected.
+    int rest_onset(int frame, Foot foot, int max_back = 3, int max_forward = 3) const;
     // A world floor placement of the unmirrored clip, mirrored when asked.
     FootPlacement placement(const FootPlacement& p, bool mirrored) const;
 

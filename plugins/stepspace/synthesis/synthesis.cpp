@@ -161,8 +161,9 @@ private:
                              fs.f0, fs.f1, o_.fit_weight);
         const double dt = clip_dt(s);
         const double p[4] = {fs.start, fs.lift_off, fs.touch_down, fs.end};
-        // The example's touch-down: where its foot came to rest, which detection can place late.
-        const int touch = std::max(s.lift_off, c.rest_onset(s.touch_down, s.mirrored ? other_foot(s.foot) : s.foot));
+        // The example's touch-down: where its foot came to rest, which detection can place late
+        // or early (a foot still coming down, which the plan's touch-down would then slam down).
+        const int touch = std::clamp(c.rest_onset(s.touch_down, s.mirrored ? other_foot(s.foot) : s.foot), s.lift_off, std::max(s.lift_off, s.end));
         const double e[4] = {s.start * dt, s.lift_off * dt, touch * dt, s.end * dt};
         std::copy(p, p + 4, f.plan_times);
         std::copy(e, e + 4, f.example_times);

@@ -47,7 +47,7 @@ const char* const kUpper[] = {"Spine", "Spine1", "Neck", "Head", "LeftShoulder",
 // Between lift-off and touch-down the synthesized pelvis and upper body are the example's to
 // round-off (measured: 1e-13 cm, 1e-12 deg); the bounds leave room for another compiler only.
 constexpr double kPelvisDeg = 0.1, kJointDeg = 0.1;
-constexpr double kEarlyRest = 0.008;  // s: see the touch-down case
+constexpr double kEarlyRest = 0.010;  // s: see the touch-down case
 // The largest change from one frame to the next over the plan, at 60 fps: measured 3.0 cm and
 // 11.0 degrees for the root (the turns), 3.0 degrees for an upper-body joint; without the crossfade
 // the step boundaries jump by 12.9 cm, 37 degrees and 9.2 degrees.
@@ -74,8 +74,11 @@ TEST_CASE("touch-downs on beats that fall between frames (173 bpm at 60 fps): wh
             // first frame at or after the beat, or the frame before it when that frame is only a
             // few ms before the beat (the foot, slowing down to land, is then already within half
             // a millimetre: up to 1.6 ms with the old built-in steps, 3.9 ms with the heel
-            // strike, 7.8 ms with today's flat landing, whose last descent is slow). A detection
-            // one frame late (+16.7 ms) matches neither.
+            // strike, 7.8 ms with today's flat landing, whose last descent is slow; 8.7 ms since
+            // the synthesis takes the built-in mambo back step's touch-down where its foot comes
+            // to rest, two 30 fps frames after its detected contact: its last frame comes down
+            // 2.8 mm, played at 0.9 of its speed here). A detection one frame late (+16.7 ms)
+            // matches neither.
             const double after = std::ceil(t / m.frame_time - 1e-9) * m.frame_time, before = after - m.frame_time;
             if (std::abs(after - t) > 0.002) ++between;
             const double measured = t + e.timing_ms[i] / 1000;
