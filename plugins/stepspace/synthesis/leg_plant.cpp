@@ -50,6 +50,18 @@ LegAt leg_at(const std::vector<LegFrame>& leg, double dt, double t) {
     return {glm::mix(leg[size_t(f0)].ankle, leg[size_t(f1)].ankle, u), slerp_short(leg[size_t(f0)].foot, leg[size_t(f1)].foot, u)};
 }
 
+// Length of the ankle's path over [a, b] seconds.
+double path_length(const std::vector<LegFrame>& leg, double dt, double a, double b) {
+    double len = 0;
+    glm::dvec3 p = leg_at(leg, dt, a).ankle;
+    for (int f = int(std::floor(a / dt)) + 1; f * dt < b && f < int(leg.size()); ++f) {
+        if (f < 0) continue;
+        len += glm::length(leg[size_t(f)].ankle - p);
+        p = leg[size_t(f)].ankle;
+    }
+    return len + glm::length(leg_at(leg, dt, b).ankle - p);
+}
+
 // The plants of one foot from its swings in the plan: before the first lift-off, between a
 // touch-down and the next lift-off, after the last touch-down.
 std::vector<Plant> plants_of(const DancerFootplan& plan, Foot foot, double duration) {
@@ -95,7 +107,15 @@ FootTarget foot_targets(const std::vector<LegFrame>& leg, const std::vector<Plan
         }
         // In the air between plant k and k + 1.
         const Plant& next = plants[k + 1];
-        const double u = smoothstep((t - held.to) / (next.from - held.to));
+        // The correction moves from lift-off's to touch-down's along the foot's path, not in
+        // time: a share of it per cm the motion's foot travels. In time (a smoothstep) its last
+        // few per cent came in the swing's last frames, when the foot is slowly coming down, and
+        // could undo that: a 1 cm rise of the correction stopped the main job's foot 20 ms
+        // before its touch-down (leader step 180). Along the path, the foot moves until the
+        // motion's foot stops, on the example's touch-down. A foot that hardly travels (under
+        // 1 cm) takes it in time.
+        const double travel = path_length(leg, dt, held.to, next.from);
+        const double u = smoothstep(travel >= 1 ? path_length(leg, dt, held.to, t) / travel : (t - held.to) / (next.from - held.to));
         const LegAt lift = leg_at(leg, dt, held.to), touch = leg_at(leg, dt, next.from);
         const glm::dvec3 e0 = held.ankle - lift.ankle, e1 = next.ankle - touch.ankle;
         const glm::dquat r0 = glm::normalize(held.foot * glm::inverse(lift.foot)), r1 = glm::normalize(next.foot * glm::inverse(touch.foot));
