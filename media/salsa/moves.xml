@@ -184,7 +184,10 @@
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
 </Step>
 </Move>
-<!-- cross-body lead: 1 L forward, 2 R replace, 3 L steps out of the slot turning 90 left; 5 R, 6 L turn another 90 back into the slot, 7 R close: he faces the other way -->
+<!-- cross-body lead: 1 L forward, 2 R replace, 3 L steps out of the slot turning 90 left; 5 R, 6 L turn another 90 back into the slot, 7 R close: he faces the other way.
+     His 5 steps back and out, 10 cm further from her line than his 3 (50 cm, not 40): she crosses in front of him on 5-6, and her pelvis
+     travels between her footprints, not over them, so real bodies need that room (with the CMU steps the trunks came within 18 cm there).
+     His 6 lands where it did, so the move ends as before. -->
 <Move Type="CrossBodyLead" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="1">
 <Override X="15" Z="20" />
@@ -194,11 +197,11 @@
 <Step Foot="0" DirX="-1" DirZ="-1" Rot="90" Beat="3">
 <Override X="5" Z="50" />
 </Step>
-<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="5">
-<Override X="0" Z="20" />
+<Step Foot="1" DirX="1" DirZ="1" Rot="0" Beat="5">
+<Override X="10" Z="20" />
 </Step>
 <Step Foot="0" DirX="-1" DirZ="1" Rot="90" Beat="6">
-<Override X="10" Z="10" />
+<Override X="20" Z="10" />
 </Step>
 <Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
 <Override X="0" Z="20" />
