@@ -229,7 +229,7 @@ TEST_CASE("bad options and plans are refused with a message") {
 // media/salsa's CrossBodyLead and CrossBodyLead_P, resolved: he steps out of the slot and turns
 // 180 degrees; she walks past him and turns 180 degrees.
 TEST_CASE("a place change: a move ending in a half turn is kept as written, both in each other's place") {
-    const std::vector<test::S> lead = {{0, 15, -20}, {1, -20, 20}, {0, -5, -50, 90}, {2}, {1, 0, 20}, {0, -10, 10, 90}, {1, 0, 20}, {2}};
+    const std::vector<test::S> lead = {{0, 15, -20}, {1, -20, 20}, {0, -5, -50, 90}, {2}, {1, 10, 20}, {0, -20, 10, 90}, {1, 0, 20}, {2}};
     const std::vector<test::S> follow = {{1, -20, 20},         {0, 20, -20},    {1, 30, 20, 30}, {2},
                                          {0, 38.5, -6.7, 60}, {1, -45.1, 60, 90}, {0, 0, -20},   {2}};
     const DancePlan plan = make_plan({{"CrossBodyLead", lead, "CrossBodyLead_P", follow}});
