@@ -359,7 +359,8 @@
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
 </Step>
 </Move>
-<!-- dile que no: 1 L back, 2 R replace (closed hold), 3 L a quarter turn left out of her way; 5 R, 6 L another quarter turn, 7 R close -->
+<!-- dile que no: 1 L back, 2 R replace (closed hold), 3 L a quarter turn left out of her way; 5 R, 6 L another quarter turn, 7 R close.
+     His 5 steps back and out, 50 cm from her line as in the cross-body lead (she walks across in front of him on 5-6). -->
 <Move Type="DileQueNo" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="0" DirX="-1" DirZ="-1" Rot="0" Beat="1">
 <Override X="15" Z="20" />
@@ -370,11 +371,11 @@
 <Step Foot="0" DirX="-1" DirZ="-1" Rot="90" Beat="3">
 <Override X="5" Z="50" />
 </Step>
-<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="5">
-<Override X="0" Z="20" />
+<Step Foot="1" DirX="1" DirZ="1" Rot="0" Beat="5">
+<Override X="10" Z="20" />
 </Step>
 <Step Foot="0" DirX="-1" DirZ="1" Rot="90" Beat="6">
-<Override X="10" Z="10" />
+<Override X="20" Z="10" />
 </Step>
 <Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
 <Override X="0" Z="20" />
