@@ -33,6 +33,8 @@ constexpr double kMaxContactSpeed = 300;      // cm/s: how fast a joined pair's 
 constexpr double kTurnFrom = 60 * kDeg;         // heading change over the window where a turn starts to count
 constexpr double kLeanFrom = 0.93;             // share of both arms' reach beyond which the clavicles lean
 constexpr double kClavicleMax = 30 * kDeg;      // the most a clavicle turns toward the partner
+constexpr double kLetGoBand = 15;              // cm beyond its reach over which a hand on a body point lets go
+constexpr double kLetGoSpeed = 4;              // 1/s: how fast it lets go or takes hold again (a quarter second)
 constexpr double kFingerBias = 20;             // cm (joined_goals)
 constexpr double kSwivelSpeed = 3.0;            // rad/s: the most the limits' share of the swivel changes (about 1.5 cm of elbow a frame at 60 fps)
 constexpr double kSwivelFollow = 12.0;          // rad/s: the most the whole swivel turns
@@ -74,11 +76,20 @@ void add_steps(std::vector<HandSpan> (&hand)[2], const PlanStep* step, double t0
     if (h == IKHand::Both || h == IKHand::Right) add_span(hand[1], t0, t1, step->ik.target, step->ik.grip);
 }
 
+// A pause (a null step) without an IK state of its own between two steps with the same hold
+// keeps that hold: dancers do not let go for the "4" or "8" of a figure they go on holding.
+// Else the step itself.
+const PlanStep* held_through_pause(const PlanStep* before, const PlanStep* step, const PlanStep* after) {
+    if (!step || !before || !after || step->foot != kFootNone || step->ik.on()) return step;
+    return before->ik.on() && before->ik == after->ik ? before : step;
+}
+
 // Where a hand's target is on the other dancer, for the target's name and the grip.
 struct Target {
     bool opposite = false;  // the other dancer's facing wrist (possibly a joined pair)
     bool back = false;      // the closed hold's hand on the partner's back
     int joint = -1;         // the other dancer's joint otherwise
+    int slide_to = -1;      // the closed hold's hand on his shoulder: the elbow it may slide down to
     Grip grip = Grip::Palm;
 };
 
@@ -90,7 +101,10 @@ Target resolve(const std::string& name, Grip grip, const Skeleton& other_skel, S
     if (name.empty() || name == "Opposite") {
         // The closed hold: only his left and her right stay joined.
         if (grip == Grip::Closed && leader && hand == Side::Right) t.back = true, t.joint = find_joint(other_skel, JointRole::Chest);
-        else if (grip == Grip::Closed && !leader && hand == Side::Left) t.joint = find_arm(other_skel, Side::Right, other_who).shoulder;
+        else if (grip == Grip::Closed && !leader && hand == Side::Left) {
+            ArmJoints his = find_arm(other_skel, Side::Right, other_who);
+            t.joint = his.shoulder, t.slide_to = his.elbow;
+        }
         else t.opposite = true;
         if (t.back && t.joint < 0) t.joint = find_joint(other_skel, JointRole::Spine);
         if (t.back && t.joint < 0) throw Error("ik.hands: the closed hold needs a chest or spine joint in the " + other_who + "'s skeleton");
@@ -199,6 +213,8 @@ struct Hand {
     double swivel_offset = 0;        // ... and how far the limits turned the animated swivel there
     int contact_frame = -10;         // the last frame this (leader's) hand was joined ...
     glm::dvec3 contact{0.0};         // ... and where the pair's contact point was then
+    int hold_frame = -10;            // the last frame this hand held a body point ...
+    double hold = 1;                 // ... and how firmly (1 = held, 0 = let go: out of reach)
 };
 
 // A wanted hand orientation (world): the hand's axis, its palm normal, and where along the hand
@@ -454,6 +470,42 @@ HandGoal point_goal(const Hand& h, const glm::dvec3& point, const glm::dvec3* ba
     return goal_of(-kUp, reach_dir, 0.5);
 }
 
+// A hand on a body point lets go when the point is out of reach: 1 within the comfortable reach,
+// 0 beyond it by kLetGoBand, smoothly; *wrist is brought within the reach meanwhile.
+double let_go_weight(const Hand& h, glm::dvec3* wrist) {
+    const glm::dvec3 s = shoulder_of(h), d = *wrist - s;
+    const double len = glm::length(d), reach = comfortable_reach(h);
+    if (len <= reach) return 1.0;
+    *wrist = s + d * (reach / len);
+    return smoothstep((reach + kLetGoBand - len) / kLetGoBand);
+}
+
+// How firmly a hand holds its body point this frame: toward `wanted` by at most kLetGoSpeed (the
+// partners' distance changes with every step: the hand lets go and takes hold smoothly).
+double let_go(Hand& h, double wanted, double frame_time) {
+    if (h.hold_frame == h.frame - 1) wanted = std::clamp(wanted, h.hold - kLetGoSpeed * frame_time, h.hold + kLetGoSpeed * frame_time);
+    h.hold = wanted, h.hold_frame = h.frame;
+    return wanted;
+}
+
+// The closed hold's hand on his shoulder: on his shoulder when she reaches it, else as little
+// down his upper arm (shoulder -> elbow) as brings it within her reach (the wrist ends about
+// `slack` nearer her shoulder than the palm), else the point of his upper arm nearest her. A
+// dancer further from her partner rests her hand on his arm, she does not reach for his shoulder.
+glm::dvec3 slide_down_arm(const glm::dvec3& top, const glm::dvec3& elbow, const glm::dvec3& shoulder, double reach) {
+    const glm::dvec3 along = elbow - top, from = top - shoulder;
+    const double a = glm::dot(along, along);
+    if (glm::dot(from, from) <= reach * reach || a < 1e-9) return top;
+    // |from + s along| = reach: the first s in [0, 1]; none: the nearest point.
+    const double b = glm::dot(from, along), c = glm::dot(from, from) - reach * reach, disc = b * b - a * c;
+    double s = std::clamp(-b / a, 0.0, 1.0);
+    if (disc >= 0) {
+        const double first = (-b - std::sqrt(disc)) / a;
+        if (first >= 0 && first <= 1) s = first;
+    }
+    return top + s * along;
+}
+
 // The closed hold's joined hands: at shoulder height, out to the side of his left shoulder by
 // a third of his arm's length.
 glm::dvec3 closed_contact(const Hand& hl, const Hand& hp) {
@@ -681,12 +733,21 @@ ArmJoints find_arm(const Skeleton& s, Side side, const std::string& who) {
 PlanKeys keys_from_plan(const DancePlan& plan, const Song* song) {
     PlanKeys k;
     const BeatClock clock(song, &plan);
-    for (size_t i = 0; i < plan.beats.size(); ++i) {
+    const size_t n = plan.beats.size();
+    auto step_of = [&](size_t i, bool leader) -> const PlanStep* {
+        if (i >= n) return nullptr;
+        const PlanBeat& b = plan.beats[i];
+        return leader ? (b.leader ? &*b.leader : nullptr) : (b.partner ? &*b.partner : nullptr);
+    };
+    for (size_t i = 0; i < n; ++i) {
         const PlanBeat& b = plan.beats[i];
         double t0 = clock.time(b);
-        double t1 = i + 1 < plan.beats.size() ? clock.time(plan.beats[i + 1]) : clock.time(double(b.beat));
-        add_steps(k.leader.hand, b.leader ? &*b.leader : nullptr, t0, t1);
-        add_steps(k.partner.hand, b.partner ? &*b.partner : nullptr, t0, t1);
+        double t1 = i + 1 < n ? clock.time(plan.beats[i + 1]) : clock.time(double(b.beat));
+        for (bool leader : {true, false}) {
+            const PlanStep* step = i > 0 ? held_through_pause(step_of(i - 1, leader), step_of(i, leader), step_of(i + 1, leader))
+                                         : step_of(i, leader);
+            add_steps(leader ? k.leader.hand : k.partner.hand, step, t0, t1);
+        }
     }
     return k;
 }
@@ -829,13 +890,19 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
             done[i] = true;
             if (!h.target.opposite) {
                 glm::dvec3 point = other_pose.positions[h.target.joint], back_normal;
+                if (h.target.slide_to >= 0)
+                    point = slide_down_arm(point, other_pose.positions[h.target.slide_to], shoulder_of(h),
+                                           comfortable_reach(h) + 0.4 * h.model.hand.length);
                 if (h.target.back) {  // behind her chest, at shoulder-blade height
                     back_normal = unit_or(horizontal(pose[i / 2].positions[h.model.neck] - point), {1, 0, 0});
                     point -= kBackDepth * back_normal;
                 }
                 HandGoal goal = point_goal(h, point, h.target.back ? &back_normal : nullptr);
                 glm::dvec3 wrist = o.contact ? point - goal.palm_offset(h.model.hand) : point;
-                blend_into(h, f, solve_hand(h, wrist, o.contact ? &goal : nullptr, h.weight, o), h.weight, report);
+                // A body point out of reach (the partners apart): the hand lets go, over
+                // kLetGoBand cm beyond its reach, instead of an arm locked straight short of it.
+                const double w = h.weight * let_go(h, let_go_weight(h, &wrist), leader.frame_time);
+                if (w > 0) blend_into(h, f, solve_hand(h, wrist, o.contact ? &goal : nullptr, w, o), w, report);
                 continue;
             }
             glm::dvec3 mine = h.pose->positions[h.model.arm.wrist], theirs = other_pose.positions[g.model.arm.wrist];
