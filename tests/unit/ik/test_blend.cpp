@@ -95,3 +95,32 @@ TEST_CASE("keys: the plan's IK states become spans per dancer and hand") {
     CHECK(k.partner.hand[1][1].start == doctest::Approx(plan.time_of(plan.beats[6])));
     CHECK(k.partner.hand[1][1].end == doctest::Approx(plan.time_of(plan.beats[7])));
 }
+
+TEST_CASE("keys: a pause inside a hold keeps the hold; a pause between different holds or after one lets go") {
+    duet::DancePlan plan;
+    plan.beats_per_second = 2;
+    // Beats 1-3 cup, 4 a pause (no IK of its own), 5-7 cup, 8 a pause, 9 closed, 10 a pause, 11 none.
+    for (int b = 1; b <= 11; ++b) {
+        duet::PlanBeat beat;
+        beat.beat = b;
+        duet::PlanStep step;
+        step.foot = b == 4 || b == 8 || b == 10 ? duet::kFootNone : duet::kFootLeft;
+        beat.leader = step;
+        if (step.foot != duet::kFootNone && b <= 7) step.ik.hand = duet::IKHand::Right, step.ik.grip = duet::Grip::Cup;
+        if (b == 9) step.ik.hand = duet::IKHand::Right, step.ik.grip = duet::Grip::Closed;
+        beat.partner = step;
+        plan.beats.push_back(beat);
+    }
+    PlanKeys k = keys_from_plan(plan);
+    const auto& spans = k.partner.hand[1];
+    // One cup span over beats 1-7 (held through the 4), then the closed hold on beat 9 alone.
+    REQUIRE(spans.size() == 2);
+    CHECK(spans[0].grip == duet::Grip::Cup);
+    CHECK(spans[0].start == doctest::Approx(plan.time_of(plan.beats[0])));
+    CHECK(spans[0].end == doctest::Approx(plan.time_of(plan.beats[7])));
+    CHECK(spans[1].grip == duet::Grip::Closed);
+    CHECK(spans[1].start == doctest::Approx(plan.time_of(plan.beats[8])));
+    CHECK(spans[1].end == doctest::Approx(plan.time_of(plan.beats[9])));
+    CHECK(ik_weight(spans, plan.time_of(plan.beats[3]) + 0.25, 0.2) == 1);  // holding on the 4
+    CHECK(k.leader.hand[1].empty());
+}

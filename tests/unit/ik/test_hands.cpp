@@ -203,6 +203,40 @@ TEST_CASE("hands: the closed grip: joined at shoulder height, his right on her b
     CHECK(r.held_pairs > 0);
 }
 
+TEST_CASE("hands: in the closed hold her left hand slides down his upper arm, and lets go when he is out of reach") {
+    // Partners 65 cm apart: her left shoulder is beyond her arm's reach of his right shoulder
+    // but within reach of his upper arm (his right elbow is raised toward her).
+    auto run = [](double apart, HandsReport* report) {
+        Motion l = dancer(false, 120), p = dancer(true, 120);
+        for (auto& x : p.root_positions) x.x = apart;
+        for (int f = 0; f < 120; ++f) l.rotation(f, 5) = glm::angleAxis(1.3, glm::dvec3(0, 0, 1));  // his right upper arm forward
+        const Motion animated = p;
+        PlanKeys keys;
+        for (DancerKeys* d : {&keys.leader, &keys.partner})
+            for (auto& hand : d->hand) add_span(hand, -10, 10, "Opposite", Grip::Closed);
+        *report = join_hands(l, p, keys, HandsOptions{});
+        return std::pair{l, std::pair{p, animated}};
+    };
+    HandsReport r;
+    auto [l, pa] = run(65, &r);
+    auto& [p, animated] = pa;
+    CHECK(r.short_of_target == 0);
+    for (int f = 0; f < 120; f += 13) {
+        WorldPose a = l.world_pose(f), b = p.world_pose(f);
+        glm::dvec3 s = a.positions[5], e = a.positions[6], palm = palm_point(p, b, 4);
+        // On his upper arm, between shoulder and elbow, and off the shoulder (it is out of her reach).
+        double along = glm::dot(palm - s, glm::normalize(e - s));
+        CHECK(along > 1);
+        CHECK(along < glm::length(e - s) + 0.5);
+        CHECK(glm::length(palm - s - along * glm::normalize(e - s)) < 1.0);
+    }
+    // Far apart (no point of his arm within her reach): her left arm is left as animated.
+    auto [l2, pa2] = run(120, &r);
+    auto& [p2, animated2] = pa2;
+    for (int f = 0; f < 120; f += 13)
+        CHECK(glm::length(p2.world_pose(f).positions[4] - animated2.world_pose(f).positions[4]) < 1e-6);
+}
+
 TEST_CASE("hands: elbows bend only forward about their hinge, never past 150 degrees, straight only at full reach") {
     for (double apart : {70.0, 40.0, 15.0}) {  // comfortable, close, and too close to bend that far
         Motion l = dancer(false, 480), p = dancer(true, 480);
