@@ -29,6 +29,7 @@ constexpr double kBackDepth = 10;              // cm from the chest joint to the
 constexpr double kClearance = 5;               // cm an arm keeps from a head or a trunk (the report's measure)
 constexpr double kHeadRadius = 10, kTrunkRadius = 12;  // cm: a head ball, a trunk capsule about hips -> neck
 constexpr double kTurnWindow = 0.5;            // s: the heading change that says "turning" is taken over this
+constexpr double kBlendFlipMargin = 45 * kDeg;  // within this of half a turn a blend leans to the animation
 constexpr double kMaxContactSpeed = 300;      // cm/s: how fast a joined pair's contact point may move (a brisk lead)
 constexpr double kTurnFrom = 60 * kDeg;         // heading change over the window where a turn starts to count
 constexpr double kLeanFrom = 0.93;             // share of both arms' reach beyond which the clavicles lean
@@ -524,7 +525,18 @@ void blend_into(Hand& h, int f, const ArmIK& ik, double weight, HandsReport& rep
     auto blend = [&](int joint, glm::dquat target) {
         glm::dquat& q = h.motion->rotation(f, joint);
         if (glm::dot(q, target) < 0) target = -target;  // the same hemisphere: slerp the short way
-        q = weight >= 1 ? target : glm::normalize(glm::slerp(q, target, weight));
+        if (weight >= 1) {
+            q = target;
+            return;
+        }
+        // Part-way into or out of a hold, where the animated and the solved rotations come to be
+        // about half a turn apart, the short way between them changes sides from one frame to the
+        // next and would swing the arm round: there the blend leans to the animation, all the way
+        // at half a turn (so both sides meet), and less so as the weight nears 1.
+        const double angle = 2 * std::acos(std::min(1.0, std::abs(glm::dot(q, target))));
+        const double room = std::clamp((kPi - angle) / kBlendFlipMargin, 0.0, 1.0);
+        const double w = weight * std::pow(room, 1 - weight);
+        q = glm::normalize(glm::slerp(q, target, w));
     };
     blend(h.model.arm.shoulder, ik.shoulder);
     blend(h.model.arm.elbow, ik.elbow);
