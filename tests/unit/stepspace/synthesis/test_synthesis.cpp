@@ -223,10 +223,12 @@ TEST_CASE("naturalness of a built-in duet against the CMU couples" * doctest::te
         CHECK(f.trunk_tilt_forward_deg >= 2);  // CMU 3.9 deg
         CHECK(f.trunk_tilt_side_deg >= 2);     // CMU 4.2 deg
         // Not yet: today's figures with a margin (goals: landing <= 25 / 35 cm/s, roll >= 12 deg,
-        // spikes <= 2 %; measured 57-63 / 77-90 cm/s, 10.3 deg, 16-19 %).
+        // spikes <= 2 %; measured 57-63 / 77-90 cm/s, 8.5-9.0 deg, 16-19 %). The roll was 10.3 deg
+        // until the leg plant's swing correction came to follow the foot's path (every touch-down
+        // on its beat again): that trade is deliberate, the margin below holds it there.
         CHECK(f.landing_vertical_cm_s <= 70);
         CHECK(f.landing_horizontal_cm_s <= 100);
-        CHECK(f.foot_pitch_amp_deg >= 9);
+        CHECK(f.foot_pitch_amp_deg >= 8);
         CHECK(f.accel_spike_fraction <= 0.25);
     }
 }
