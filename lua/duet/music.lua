@@ -74,6 +74,17 @@ end
 
 local function fmt_bpm(v) return ("%.0f"):format(v) end
 
+-- "double" or "half" when the tempo danced is about twice or half the song's own pulse
+-- (`heard`, song.heard_bpm) and that pulse lies outside the range [lo, hi]; else nil. The 6 %
+-- slack covers the difference between one tempo for the song and the mean of tracked beats.
+function M.octave(heard, danced, lo, hi)
+  if not (heard and danced and lo) or (heard >= lo and heard <= hi) then return nil end
+  local ratio = danced / heard
+  if math.abs(ratio - 2) <= 0.12 then return "double" end
+  if math.abs(ratio - 0.5) <= 0.03 then return "half" end
+  return nil
+end
+
 -- Loads `path` for a dance whose rules declare `dance` (rules:music()); opts: bpm, min_bpm,
 -- max_bpm, strict, beats_per_bar. Returns the song and its notes.
 function M.load_song(path, dance, opts)
@@ -91,6 +102,11 @@ function M.load_song(path, dance, opts)
     song = midi.load(path, o)
     for _, w in ipairs(song:warnings()) do warn(w) end
     if range then line(("Beats tracked from the audio in %s."):format(range)) end
+    local octave = M.octave(song.heard_bpm, M.mean_bpm(song), lo, hi)
+    if octave then
+      line(("The song's own pulse is about %s bpm, outside %s: danced at %s time (%s bpm)."):format(
+        fmt_bpm(song.heard_bpm), range, octave, fmt_bpm(M.mean_bpm(song))))
+    end
   else
     local count = dance.count or "quarter"
     song = midi.load(path, { beat = count })

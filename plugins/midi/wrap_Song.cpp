@@ -152,6 +152,10 @@ int w_Song_index(lua_State* L) {
             if (!std::strcmp(key, "smpte_fps")) return lua_pushnumber(L, s.smpte_fps), 1;
             if (!std::strcmp(key, "beat_count")) return lua_pushinteger(L, lua_Integer(s.beats.size())), 1;
             if (!std::strcmp(key, "downbeats_known")) return lua_pushboolean(L, s.downbeats_known), 1;
+            if (!std::strcmp(key, "heard_bpm")) {  // nil for MIDI, and for silent audio
+                if (s.heard_bpm > 0) lua_pushnumber(L, s.heard_bpm); else lua_pushnil(L);
+                return 1;
+            }
         }
         lua_pushvalue(L, 2);
         lua_rawget(L, lua_upvalueindex(1));

@@ -59,6 +59,24 @@ for _, dance in ipairs { "cha-cha", "bachata", "merengue", "waltz", "salsa" } do
     failures[#failures + 1] = ("%s: meter %d, expected %d"):format(dance, tracked:meters()[1].numerator, truth:meters()[1].numerator)
   end
   if f < 0.95 then failures[#failures + 1] = ("%s: F %.3f < 0.95"):format(dance, f) end
+  -- The song's own pulse, heard without the dance's range, is its true tempo; danced in its own
+  -- range there is nothing to say about half or double time.
+  local tracked_song, notes = music.load_song(wav, rules:music())
+  if not (tracked_song.heard_bpm and math.abs(tracked_song.heard_bpm / music.mean_bpm(truth) - 1) < 0.05) then
+    failures[#failures + 1] = ("%s: heard %s bpm, true %.1f"):format(dance, tracked_song.heard_bpm, music.mean_bpm(truth))
+  end
+  for _, l in ipairs(notes.lines) do
+    if l:find("own pulse", 1, true) then failures[#failures + 1] = dance .. ": " .. l end
+  end
+  -- The cha-cha (about 124 bpm) in salsa's 150-220: tracked at double time, and the report says so.
+  if dance == "cha-cha" then
+    local salsa = danceplan.load_rules("media/salsa/rules.xml"):music()
+    local doubled, salsa_notes = music.load_song(wav, salsa)
+    local said = false
+    for _, l in ipairs(salsa_notes.lines) do said = said or l:find("danced at double time", 1, true) ~= nil end
+    print(("cha-cha in salsa's range: %.0f bpm, pulse %.0f; said: %s"):format(music.mean_bpm(doubled), doubled.heard_bpm, said))
+    if not said then failures[#failures + 1] = "cha-cha in salsa's range: double time not said: " .. table.concat(salsa_notes.lines, " | ") end
+  end
   os.remove(wav)
 end
 os.execute(("rm -rf '%s'"):format(dir))

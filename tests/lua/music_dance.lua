@@ -57,6 +57,18 @@ assert(not contains(notes.lines, "double time"))
 assert(music.meter_fits(4, 4) and music.meter_fits(4, 2) and music.meter_fits(2, 4) and music.meter_fits(8, 4))
 assert(not music.meter_fits(4, 3) and not music.meter_fits(3, 4) and not music.meter_fits(6, 3))
 
+-- Audio: the song's own pulse against the tempo danced (song.heard_bpm; rendered songs in
+-- dances_tracking.lua). Twice or half the pulse, with the pulse outside the range, is said.
+assert(music.octave(124, 248, 150, 220) == "double")
+assert(music.octave(124, 236, 150, 220) == "double")   -- within 6 %
+assert(music.octave(260, 130, 110, 150) == "half")
+assert(music.octave(180, 178, 150, 220) == nil)        -- the pulse danced as it is
+assert(music.octave(180, 90, 150, 220) == nil)         -- the pulse inside the range: nothing to say
+assert(music.octave(124, 200, 150, 220) == nil)        -- neither twice nor half
+assert(music.octave(nil, 180, 150, 220) == nil)        -- MIDI has no heard_bpm
+assert(music.octave(124, 248, nil, nil) == nil)        -- no range: the tracker's own choice
+assert(song.heard_bpm == nil)                          -- a MIDI song
+
 -- A dance that says nothing (the appendix's rules): the song as it is, nothing to say.
 song, notes = music.load_song(salsa_song, {})
 assert(#notes.warnings == 0 and #song:beats() == 274)

@@ -126,6 +126,7 @@ Song track_audio_song(const audio::DecodedAudio& decoded, const std::string& pat
     tempo_options.follow_changes = options.follow_tempo;
     const audio::TempoEstimate tempo =
         audio::estimate_tempo(features.strength, features.frame_rate, prior, tempo_options);
+    song.heard_bpm = audio::heard_tempo(features.strength, features.frame_rate);
     audio::BeatTrackOptions beat_options;
     beat_options.tightness = options.tightness;
     std::vector<double> frames = audio::track_beats(features.strength, tempo.period, beat_options);

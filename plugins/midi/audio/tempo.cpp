@@ -52,6 +52,32 @@ std::vector<double> comb_scores(const std::vector<float>& onset, double frame_ra
     return scores;
 }
 
+double heard_tempo(const std::vector<float>& onset, double frame_rate) {
+    TempoPrior neutral;
+    neutral.min_bpm = neutral.max_bpm = 120;
+    neutral.sigma_octaves = 1.0;
+    std::vector<double> bpms;
+    for (double b = 40; b <= 320; b *= 1.005) bpms.push_back(b);
+
+    // A bounded number of windows: the cost does not grow with the song.
+    constexpr size_t max_windows = 24;
+    const size_t n = onset.size();
+    const size_t window = std::min(n, size_t(std::max(1.0, 8.0 * frame_rate)));
+    const size_t windows = std::clamp<size_t>(window ? n / window : 0, 1, max_windows);
+    std::vector<double> total(bpms.size(), 0.0);
+    for (size_t w = 0; w < windows; ++w) {
+        const size_t begin = windows > 1 ? (n - window) * w / (windows - 1) : 0;
+        const std::vector<double> s = comb_scores(onset, frame_rate, begin, begin + window, bpms);
+        for (size_t b = 0; b < bpms.size(); ++b) total[b] += s[b];
+    }
+    double best = 0, best_bpm = 0;
+    for (size_t b = 0; b < bpms.size(); ++b) {
+        const double score = total[b] * neutral.weight(bpms[b]);
+        if (score > best) best = score, best_bpm = bpms[b];
+    }
+    return best_bpm;
+}
+
 TempoEstimate estimate_tempo(const std::vector<float>& onset, double frame_rate,
                              const TempoPrior& prior, const TempoTrackOptions& options) {
     TempoEstimate out;

@@ -40,6 +40,13 @@ std::vector<double> candidate_bpms(const TempoPrior& prior);
 std::vector<double> comb_scores(const std::vector<float>& onset, double frame_rate, size_t begin,
                                 size_t end, const std::vector<double>& bpms);
 
+// The one tempo a listener without a dance in mind would tap to: the comb scores of up to 24
+// windows spread over the song, summed, under the log-normal prior beat trackers commonly start
+// from (120 bpm, one octave either way), over 40-320 bpm. 0 when the onsets are silent. The
+// report compares it with the tempo danced to, to say when the dance's range made the tracker
+// count at half or double the song's own pulse.
+double heard_tempo(const std::vector<float>& onset, double frame_rate);
+
 TempoEstimate estimate_tempo(const std::vector<float>& onset, double frame_rate,
                              const TempoPrior& prior, const TempoTrackOptions& options);
 

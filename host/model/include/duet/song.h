@@ -62,6 +62,10 @@ struct Song {
     std::vector<Bar> bars;
     std::vector<Section> sections;       // from markers and cue points, in time order
     std::vector<std::string> warnings;   // what the reader recovered from
+    // Audio only (0 for MIDI): the one tempo the song's own pulse suggests, heard without the
+    // dance's tempo range (plugins/midi/audio/tempo.h, heard_tempo). The beats above follow the
+    // dance's range; where that doubles or halves this pulse, the report says so.
+    double heard_bpm = 0;
 
     // The tempo at time 0, in quarter notes per minute.
     double bpm() const { return tempo_map.empty() ? 120.0 : tempo_map.front().bpm; }
