@@ -11,7 +11,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 # library built with its JSON library (nlohmann-json3-dev, whose header tiny_gltf.h includes).
 find_package(TinyGLTF REQUIRED)
 add_library(duet_viewer_core STATIC
-  audio.cpp audio_file.cpp quiet_drivers.cpp camera.cpp chart.cpp chart_overview.cpp context.cpp couple.cpp encoder.cpp frame_sink.cpp font.cpp footprints.cpp
+  audio.cpp audio_file.cpp quiet_drivers.cpp camera.cpp chart.cpp chart_overview.cpp label_spots.cpp context.cpp couple.cpp encoder.cpp frame_sink.cpp font.cpp footprints.cpp
   gltf_export.cpp image.cpp mannequin.cpp drawing.cpp render.cpp renderer.cpp scene.cpp window.cpp panel.cpp fluidsynth_loader.cpp)
 target_link_libraries(duet_viewer_core PUBLIC libduet PkgConfig::VIEWER_DEPS PkgConfig::IMGUI duet_audio_file)
 target_link_libraries(duet_viewer_core PUBLIC ${CMAKE_DL_LIBS})

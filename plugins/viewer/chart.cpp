@@ -4,6 +4,7 @@
 #include "duet/text.h"
 
 #include "chart_overview.h"
+#include "label_spots.h"
 
 #include "duet/error.h"
 #include "duet/files.h"
@@ -129,26 +130,6 @@ void title(Drawing& d, const DancePlan& plan, const Footprints& prints, const st
     d.text({lx + 96, 20}, "partner", kInk);
 }
 
-// The nearest spot to `c` (the spot itself, then rings of eight around it) where a box of half
-// size (hw, hh) overlaps none of `placed`; the chosen box is added to `placed`.
-glm::vec2 free_spot(std::vector<glm::vec4>& placed, glm::vec2 c, float hw, float hh) {
-    auto free = [&](glm::vec2 q) {
-        for (const glm::vec4& b : placed)
-            if (std::abs(q.x - b.x) < hw + b.z && std::abs(q.y - b.y) < hh + b.w) return false;
-        return true;
-    };
-    glm::vec2 best = c;
-    bool found = free(c);
-    for (int ring = 1; ring <= 4 && !found; ++ring)
-        for (int k = 0; k < 8 && !found; ++k) {
-            const float a = float(k) * float(M_PI) / 4 - float(M_PI) / 2;
-            const glm::vec2 q = c + glm::vec2(std::cos(a) * (2 * hw + 2), std::sin(a) * (2 * hh + 2)) * float(ring);
-            if (free(q)) best = q, found = true;
-        }
-    placed.push_back({best.x, best.y, hw, hh});
-    return best;
-}
-
 void panel(Drawing& d, const Group& g, float px, float py, const Layout& l, const ChartOptions& o) {
     const double extent = l.extent, scale = l.scale;
     // Centre on what the panel shows.
@@ -194,7 +175,7 @@ void panel(Drawing& d, const Group& g, float px, float py, const Layout& l, cons
     // number is (steps in place, a turn on the spot and both partners' replace steps land on the
     // same spot), with a thin line back to its footprint when it had to move. A dancer's second
     // footprint on one beat is the step on its "and" (a half-beat step): "4&".
-    std::vector<glm::vec4> placed;  // x, y (centre), half width, half height of each number
+    PlacedBoxes placed;  // x, y (centre), half width, half height of each number
     std::map<std::pair<int, int>, int> on_beat;
     for (const Footprint* p : g.steps) {
         const glm::vec2 c = map({float(p->x), float(p->z)});

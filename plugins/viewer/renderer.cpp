@@ -3,6 +3,7 @@
 #include "renderer.h"
 
 #include "font.h"
+#include "label_spots.h"
 #include "gl.h"
 
 #include "duet/error.h"
@@ -494,7 +495,9 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
     }
     glBindVertexArray(0);
 
-    // Beat numbers beside their footprints, then the HUD.
+    // Beat numbers beside their footprints (moved aside where they would cover one another:
+    // steps in place put several prints on one spot), then the HUD.
+    PlacedBoxes placed;
     for (const Label& l : scene.labels) {
         glm::vec4 clip = vp * glm::vec4(l.at, 1.0f);
         if (clip.w <= 1.0f) continue;
@@ -502,8 +505,9 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
         float sy = (0.5f - clip.y / clip.w * 0.5f) * float(height);
         if (sx < -50 || sy < -50 || sx > float(width) + 50 || sy > float(height) + 50) continue;
         float w = impl_->font.text_width(l.text);
-        text(std::floor(sx - w * 0.5f), std::floor(sy - 6.0f), l.text, l.colour * 0.15f, 1.0f);
-        text(std::floor(sx - w * 0.5f) - 1, std::floor(sy - 6.0f) - 1, l.text, l.colour, 1.0f);
+        const glm::vec2 at = free_spot(placed, {sx, sy}, w * 0.5f + 1, 6.0f);
+        text(std::floor(at.x - w * 0.5f), std::floor(at.y - 6.0f), l.text, l.colour * 0.15f, 1.0f);
+        text(std::floor(at.x - w * 0.5f) - 1, std::floor(at.y - 6.0f) - 1, l.text, l.colour, 1.0f);
     }
     if (hud) {
         float scale = height >= 600 ? 2.0f : 1.0f;

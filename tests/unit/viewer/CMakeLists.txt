@@ -2,7 +2,7 @@
 # files, the glTF export, read back with tinygltf's loader).
 find_package(TinyGLTF REQUIRED)
 duet_add_test(viewer_tests
-  SOURCES test_footprints.cpp test_scene.cpp test_image.cpp test_audio_file.cpp test_gltf.cpp
+  SOURCES test_footprints.cpp test_scene.cpp test_image.cpp test_audio_file.cpp test_gltf.cpp test_label_spots.cpp
   LIBS duet_viewer_core TinyGLTF::TinyGLTF)
 
 # viewer_gl_tests: rendering checked by pixels, frames and video, under Xvfb (xvfb-run -a) so
