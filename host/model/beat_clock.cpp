@@ -9,9 +9,10 @@ namespace duet {
 BeatClock::BeatClock(const Song* song, const DancePlan* plan) : song_(song), plan_(plan) {
     if (!plan_) return;
     for (const PlanBeat& b : plan_->beats) {
-        if (!b.time || b.beat < 1) continue;
-        if (size_t(b.beat) > written_.size()) written_.resize(size_t(b.beat), std::numeric_limits<double>::quiet_NaN());
-        written_[size_t(b.beat - 1)] = *b.time;
+        if (!b.time || b.song_beat < 0) continue;
+        const size_t i = size_t(b.song_beat);
+        if (i >= written_.size()) written_.resize(i + 1, std::numeric_limits<double>::quiet_NaN());
+        written_[i] = *b.time;
     }
 }
 

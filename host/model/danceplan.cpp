@@ -36,11 +36,11 @@ bool ik_hand_from_name(std::string_view name, IKHand& hand) {
 
 double DancePlan::time_of(const PlanBeat& b) const {
     if (b.time) return *b.time;
-    return beats_per_second > 0 ? (b.beat - 1) / beats_per_second : 0.0;
+    return beats_per_second > 0 ? b.song_beat / beats_per_second : 0.0;
 }
 
 int DancePlan::song_beats() const {
-    int last = beats.empty() ? 0 : beats.back().beat;
+    int last = beats.empty() ? 0 : beats.back().song_beat + 1;
     return last + still_beats.value_or(0);
 }
 

@@ -23,7 +23,7 @@ void rotate_xz(double& x, double& z, double a) {
 
 // One planned step of one dancer.
 struct DancerStep {
-    int beat = 0;        // 1-based song beat
+    int beat = 0;        // 0-based song beat
     double time = 0;     // touch-down
     const PlanStep* step = nullptr;
     bool half = false;   // on the "and" after `beat` (PlanBeat::leader_and / partner_and)
@@ -35,8 +35,8 @@ std::vector<std::vector<DancerStep>> split_into_moves(const std::vector<DancerSt
     for (const DancerStep& s : steps) {
         const DancerStep& last = moves.empty() ? s : moves.back().back();
         const bool same = !moves.empty() && last.step->move == s.step->move &&
-                          (last.step->move_beat < s.step->move_beat ||
-                           (last.step->move_beat == s.step->move_beat && !last.half && s.half));
+                          (last.step->beat_in_move < s.step->beat_in_move ||
+                           (last.step->beat_in_move == s.step->beat_in_move && !last.half && s.half));
         if (!same) moves.emplace_back();
         moves.back().push_back(s);
     }
@@ -77,7 +77,7 @@ std::vector<Placed> place_steps(const std::string& dancer, const std::vector<Dan
         const bool travels = deg >= 180 - o.travel_degrees;  // a place change on purpose: kept as written
         const bool drifts_off = !travels && (dist > o.drift_cm || deg > o.drift_degrees);
         if (drifts_off)
-            drifts.push_back({dancer, move.front().step->move, move.front().beat, move.back().beat, dist, deg, o.correct_drift});
+            drifts.push_back({dancer, move.front().step->move, move.front().beat + 1, move.back().beat + 1, dist, deg, o.correct_drift});
         // The correction of the k-th of n placements of a foot: k/n of the rigid motion that
         // takes the foot's end placement back onto its start.
         auto corrected = [&](int f, FootPlacement p, int k) {
@@ -117,10 +117,10 @@ DancerFootplan convert_dancer(const std::string& dancer, const DancePlan& plan, 
     for (const PlanBeat& b : plan.beats) {
         const bool leader = dancer == "leader";
         const std::optional<PlanStep>& s = leader ? b.leader : b.partner;
-        if (s) steps.push_back({b.beat, clock.time(b), &*s});
+        if (s) steps.push_back({b.song_beat, clock.time(b), &*s});
         // The "and" after the beat: half a beat on the song's clock.
         const std::optional<PlanStep>& a = leader ? b.leader_and : b.partner_and;
-        if (a) steps.push_back({b.beat, clock.time(double(b.beat - 1) + 0.5), &*a, true});
+        if (a) steps.push_back({b.song_beat, clock.time(double(b.song_beat) + 0.5), &*a, true});
     }
     FootPlacement feet[2] = {left, right};
     const std::vector<Placed> placed = place_steps(dancer, steps, feet, o, drifts);
@@ -134,11 +134,11 @@ DancerFootplan convert_dancer(const std::string& dancer, const DancePlan& plan, 
         // The previous beat, or for a step on the "and" or just after one, the previous half
         // beat: quick steps swing in half the time (about 0.12 s at 120 bpm with stance_ratio 0.5).
         const bool quick = p.at.half || (i > 0 && placed[i - 1].at.half && placed[i - 1].at.beat == p.at.beat - 1);
-        const double at_beat = double(p.at.beat - 1) + (p.at.half ? 0.5 : 0.0);
+        const double at_beat = double(p.at.beat) + (p.at.half ? 0.5 : 0.0);
         const double before = clock.time(at_beat - (quick ? 0.5 : 1.0));
         s.start = i == 0 ? std::min(0.0, s.touch_down) : previous_touch;
         s.lift_off = std::clamp(before + o.stance_ratio * (s.touch_down - before), s.start, s.touch_down);
-        s.beat = p.at.beat - 1;
+        s.beat = p.at.beat;
         s.move = p.at.step->move;
         previous_touch = s.touch_down;
         fp.steps.push_back(s);
@@ -164,15 +164,15 @@ FootplanResult make_footplans(const DancePlan& plan, const Song& song, const Foo
         throw Error("footplans: distance " + std::to_string(o.distance) + " (expected a distance in cm, 0 or more)");
     if (!(o.stance_width > 0 && o.stance_width < 1e4))
         throw Error("footplans: stance_width " + std::to_string(o.stance_width) + " (expected a positive width in cm)");
-    int last_beat = 0;
+    int last_beat = -1;  // messages quote the plan file's 1-based DanceBeat
     for (const PlanBeat& b : plan.beats) {
-        if (b.beat < 1) throw Error(at_line(plan.source.empty() ? "danceplan" : plan.source, b.line,
-                                            "DanceBeat " + std::to_string(b.beat) + " (expected a song beat, 1 or more)"));
-        if (b.beat <= last_beat)
+        if (b.song_beat < 0) throw Error(at_line(plan.source.empty() ? "danceplan" : plan.source, b.line,
+                                                 "DanceBeat " + std::to_string(b.song_beat + 1) + " (expected a song beat, 1 or more)"));
+        if (b.song_beat <= last_beat)
             throw Error(at_line(plan.source.empty() ? "danceplan" : plan.source, b.line,
-                                "DanceBeat " + std::to_string(b.beat) + " after beat " + std::to_string(last_beat) +
+                                "DanceBeat " + std::to_string(b.song_beat + 1) + " after beat " + std::to_string(last_beat + 1) +
                                     " (expected increasing beats)"));
-        last_beat = b.beat;
+        last_beat = b.song_beat;
     }
     const BeatClock clock(&song, &plan);
     const double duration = std::max({song.duration, clock.time(double(plan.song_beats())), 0.0});

@@ -28,7 +28,7 @@ std::vector<ReachWarning> held_out_of_reach(const DancePlan& plan, const Footpla
     bool open = false;  // the last warning may grow (no beat within reach since; beats without a step do not count)
     for (const PlanBeat& b : plan.beats) {
         bool held = (b.leader && b.leader->ik.on()) || (b.partner && b.partner->ik.on());
-        auto l = leader.find(b.beat - 1), p = partner.find(b.beat - 1);
+        auto l = leader.find(b.song_beat), p = partner.find(b.song_beat);
         if (l == leader.end() || p == partner.end()) continue;
         double d = std::hypot(l->second.first - p->second.first, l->second.second - p->second.second);
         std::string move = b.leader ? b.leader->move : std::string();
@@ -37,10 +37,10 @@ std::vector<ReachWarning> held_out_of_reach(const DancePlan& plan, const Footpla
             continue;
         }
         if (open && out.back().move == move) {
-            out.back().last_beat = b.beat;
+            out.back().last_beat = b.song_beat + 1;
             out.back().distance = std::max(out.back().distance, d);
         } else {
-            out.push_back({move, b.beat, b.beat, d});
+            out.push_back({move, b.song_beat + 1, b.song_beat + 1, d});
             open = true;
         }
     }

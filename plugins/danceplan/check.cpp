@@ -14,7 +14,7 @@ namespace duet::danceplan {
 namespace {
 
 bool starts_move(const PlanStep* prev, const PlanStep& s) {
-    return !prev || s.move_beat == 1 || s.move != prev->move || s.move_beat <= prev->move_beat;
+    return !prev || move_beat(s) == 1 || s.move != prev->move || move_beat(s) <= move_beat(*prev);
 }
 
 std::string describe(const PlanStep& s) {
@@ -47,11 +47,11 @@ public:
         const Move* prev_move = nullptr;
         int prev_beat = 0;
         for (const PlanBeat& b : plan_.beats) {
-            if (prev_beat && b.beat != prev_beat + 1)
+            if (prev_beat && dance_beat(b) != prev_beat + 1)
                 error(b, "follows beat " + std::to_string(prev_beat) + " (expected every beat, " + std::to_string(prev_beat + 1) + " next)");
-            prev_beat = b.beat;
+            prev_beat = dance_beat(b);
             if (!b.leader) {
-                if (prev_move && prev && prev->move_beat < prev_move->beats) cut_off(b, *prev, *prev_move);
+                if (prev_move && prev && move_beat(*prev) < prev_move->beats) cut_off(b, *prev, *prev_move);
                 error(b, "no leader step (expected one on every beat)");
                 prev = nullptr, prev_move = nullptr, prev_node = -1;
                 prev_partner = b.partner ? &*b.partner : nullptr;
@@ -61,9 +61,9 @@ public:
             int node = rules_.index(l.move);
             const Move* lm = m_.moves->leader(l.move);
             if (starts_move(prev, l)) {
-                if (prev && prev_move && prev->move_beat < prev_move->beats) cut_off(b, *prev, *prev_move);
-                if (l.move_beat != 1)
-                    error(b, "leader move " + l.move + " starts on MoveBeat=" + std::to_string(l.move_beat) + " (expected 1)");
+                if (prev && prev_move && move_beat(*prev) < prev_move->beats) cut_off(b, *prev, *prev_move);
+                if (move_beat(l) != 1)
+                    error(b, "leader move " + l.move + " starts on MoveBeat=" + std::to_string(move_beat(l)) + " (expected 1)");
                 if (node < 0)
                     error(b, "leader move " + l.move + ": no such move in " + rules_.path + did_you_mean(l.move, rules_.names()));
                 else if (!rules_.graph[size_t(node)].active)
@@ -71,9 +71,9 @@ public:
                 if (node >= 0 && prev_node >= 0 && !allowed(prev_node, node))
                     error(b, rules_.graph[size_t(prev_node)].type + " -> " + l.move +
                                  ": no <Edge> of " + rules_.graph[size_t(prev_node)].type + " and no combination leads there");
-            } else if (l.move_beat != prev->move_beat + 1) {
-                error(b, "MoveBeat=" + std::to_string(l.move_beat) + " of " + l.move + " follows MoveBeat=" +
-                             std::to_string(prev->move_beat) + " (expected " + std::to_string(prev->move_beat + 1) + ")");
+            } else if (move_beat(l) != move_beat(*prev) + 1) {
+                error(b, "MoveBeat=" + std::to_string(move_beat(l)) + " of " + l.move + " follows MoveBeat=" +
+                             std::to_string(move_beat(*prev)) + " (expected " + std::to_string(move_beat(*prev) + 1) + ")");
             }
             if (!lm) {
                 if (node >= 0) error(b, "leader move " + l.move + ": no such leader move in " + m_.moves->path);
@@ -85,10 +85,10 @@ public:
             prev = &l, prev_move = lm, prev_node = node;
             prev_partner = b.partner ? &*b.partner : nullptr;
         }
-        if (prev && prev_move && prev->move_beat < prev_move->beats && !plan_.beats.empty())
+        if (prev && prev_move && move_beat(*prev) < prev_move->beats && !plan_.beats.empty())
             problems_.push_back(error_problem(at_line(source(), plan_.beats.back().line,
-                                                      "beat " + std::to_string(plan_.beats.back().beat) + ": the plan ends inside move " +
-                                                          prev->move + " at MoveBeat=" + std::to_string(prev->move_beat) + " of " +
+                                                      "beat " + std::to_string(dance_beat(plan_.beats.back())) + ": the plan ends inside move " +
+                                                          prev->move + " at MoveBeat=" + std::to_string(move_beat(*prev)) + " of " +
                                                           std::to_string(prev_move->beats))));
         int counted = count_moves(plan_);
         if (plan_.moves != counted)
@@ -101,10 +101,10 @@ public:
 private:
     std::string source() const { return plan_.source.empty() ? std::string("danceplan") : plan_.source; }
     void error(const PlanBeat& b, const std::string& message) {
-        problems_.push_back(error_problem(at_line(source(), b.line, "beat " + std::to_string(b.beat) + ": " + message)));
+        problems_.push_back(error_problem(at_line(source(), b.line, "beat " + std::to_string(dance_beat(b)) + ": " + message)));
     }
     void cut_off(const PlanBeat& b, const PlanStep& prev, const Move& move) {
-        error(b, "move " + prev.move + " is cut off after MoveBeat=" + std::to_string(prev.move_beat) + " of " + std::to_string(move.beats));
+        error(b, "move " + prev.move + " is cut off after MoveBeat=" + std::to_string(move_beat(prev)) + " of " + std::to_string(move.beats));
     }
     bool ik_on(int node) const { return node < 0 || rules_.graph[size_t(node)].ik; }
 
@@ -115,20 +115,20 @@ private:
 
     void compare(const PlanBeat& b, const char* who, const PlanStep& s, const std::optional<PlanStep>& and_step,
                  const Move& move, bool ik) {
-        if (s.move_beat < 1 || s.move_beat > move.beats) {
-            error(b, std::string(who) + " MoveBeat=" + std::to_string(s.move_beat) + " does not fit " + move.type + " of Beats=" +
+        if (move_beat(s) < 1 || move_beat(s) > move.beats) {
+            error(b, std::string(who) + " MoveBeat=" + std::to_string(move_beat(s)) + " does not fit " + move.type + " of Beats=" +
                          std::to_string(move.beats));
             return;
         }
-        PlanStep want = resolve_step(move, s.move_beat);
+        PlanStep want = resolve_step(move, move_beat(s));
         if (!ik) want.ik = IKState{};
         if (!same_step(s, want))
             error(b, std::string(who) + " step " + describe(s) + " differs from " + move.type + " beat " +
-                         std::to_string(s.move_beat) + " in " + m_.moves->path + ": " + describe(want));
+                         std::to_string(move_beat(s)) + " in " + m_.moves->path + ": " + describe(want));
         // The step on the "and" after the beat: there exactly when the move has one.
-        std::optional<PlanStep> want_and = resolve_and_step(move, s.move_beat);
+        std::optional<PlanStep> want_and = resolve_and_step(move, move_beat(s));
         if (want_and && !ik) want_and->ik = IKState{};
-        const std::string half = std::to_string(s.move_beat) + ".5";
+        const std::string half = std::to_string(move_beat(s)) + ".5";
         if (want_and && !and_step)
             error(b, std::string(who) + " has no step on beat " + half + " of " + move.type + " (expected " + describe(*want_and) + ")");
         else if (!want_and && and_step)
@@ -153,8 +153,8 @@ private:
             bool matched = std::any_of(matches.begin(), matches.end(), [&](const NameRef& r) { return r.name == p.move; });
             if (!matched) error(b, "partner move " + p.move + " is no <Match> of leader move " + l.move);
         }
-        if (p.move_beat != l.move_beat)
-            error(b, "partner MoveBeat=" + std::to_string(p.move_beat) + " differs from the leader's " + std::to_string(l.move_beat));
+        if (move_beat(p) != move_beat(l))
+            error(b, "partner MoveBeat=" + std::to_string(move_beat(p)) + " differs from the leader's " + std::to_string(move_beat(l)));
         compare(b, "partner", p, b.partner_and, *pm, ik);
     }
 

@@ -93,7 +93,7 @@ private:
         const Move* pm = mm.matches.empty() ? nullptr : mm.matches[rng_.below(uint32_t(mm.matches.size()))];
         for (int b = 1; b <= lm.beats; ++b) {
             PlanBeat pb;
-            pb.beat = pos_ + b;
+            pb.song_beat = pos_ + b - 1;
             pb.time = micro(song_.beats[size_t(pos_ + b - 1)].time);
             pb.leader = resolve_step(lm, b);
             if (pm && b <= pm->beats) pb.partner = resolve_step(*pm, b);
@@ -166,21 +166,21 @@ DancePlan regenerate_from(const DancePlan& old, int beat, const Song& song, cons
     DancePlan plan = new_plan(song, model, options);
     // The cut: the first kept-out beat, moved back to the start of its move.
     size_t cut = 0;
-    while (cut < old.beats.size() && old.beats[cut].beat < beat) ++cut;
-    while (cut > 0 && cut < old.beats.size() && old.beats[cut].leader && old.beats[cut].leader->move_beat > 1) --cut;
+    while (cut < old.beats.size() && dance_beat(old.beats[cut]) < beat) ++cut;
+    while (cut > 0 && cut < old.beats.size() && old.beats[cut].leader && old.beats[cut].leader->beat_in_move > 0) --cut;
     int prev = -1, pos = 0;
     for (size_t i = 0; i < cut; ++i) {
         const PlanBeat& b = old.beats[i];
         plan.beats.push_back(b);
-        if (b.leader && b.leader->move_beat == 1) ++plan.moves;
-        pos = b.beat;
+        if (b.leader && b.leader->beat_in_move == 0) ++plan.moves;
+        pos = b.song_beat + 1;
     }
     if (cut > 0) {
         const PlanBeat& last = old.beats[cut - 1];
-        if (!last.leader) throw Error("regenerate_from: beat " + std::to_string(last.beat) + " before the cut has no leader step to continue from");
+        if (!last.leader) throw Error("regenerate_from: beat " + std::to_string(dance_beat(last)) + " before the cut has no leader step to continue from");
         prev = rules.index(last.leader->move);
         if (prev < 0)
-            throw Error("regenerate_from: the last kept move " + last.leader->move + " (beat " + std::to_string(last.beat) +
+            throw Error("regenerate_from: the last kept move " + last.leader->move + " (beat " + std::to_string(dance_beat(last)) +
                         "): no such move in " + rules.path + did_you_mean(last.leader->move, rules.names()));
         if (pos > int(song.beats.size()))
             throw Error("regenerate_from: the kept beats reach beat " + std::to_string(pos) + " but the song has only " +

@@ -22,7 +22,7 @@ namespace {
 PlanStep resolve(const Move& move, int beat, const MoveStep* m) {
     PlanStep s;
     s.move = move.type;
-    s.move_beat = beat;
+    s.beat_in_move = beat - 1;  // a move's Beat is 1-based
     if (m) {
         s.foot = m->foot;
         // + 0.0 turns a -0 (direction -1 times size 0) into 0, so files never show "-0".

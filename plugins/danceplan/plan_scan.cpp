@@ -109,6 +109,13 @@ bool integer(std::string_view v, long long min, long long max, int& out) {
     return true;
 }
 
+// A DanceBeat or MoveBeat, 1..max in the file, as the 0-based index the types keep.
+bool beat_number(std::string_view v, long long max, int& out) {
+    if (!integer(v, 1, max, out)) return false;
+    --out;
+    return true;
+}
+
 // XmlFile::name's rule (the value bytes are printable ASCII already).
 bool name(std::string_view v, std::string& out) {
     if (v.empty() || v.size() > kMaxNameLength) return false;
@@ -139,7 +146,7 @@ bool step_body(const Tag& t, PlanStep& s) {
 
 // A top-level step with its own DanceBeat and MoveBeat.
 bool step(const Tag& t, PlanStep& s) {
-    if (!t.has(MoveBeat) || !integer(t.value[MoveBeat], 1, kMaxMoveBeats, s.move_beat)) return false;
+    if (!t.has(MoveBeat) || !beat_number(t.value[MoveBeat], kMaxMoveBeats, s.beat_in_move)) return false;
     return step_body(t, s);
 }
 
@@ -151,8 +158,8 @@ public:
     PlanBeat* start(const Tag& t) {
         PlanBeat b;
         b.line = t.line;
-        if (!t.has(DanceBeat) || !integer(t.value[DanceBeat], 1, kMaxBeat, b.beat)) return nullptr;
-        if (!plan_.beats.empty() && b.beat <= plan_.beats.back().beat) return nullptr;
+        if (!t.has(DanceBeat) || !beat_number(t.value[DanceBeat], kMaxBeat, b.song_beat)) return nullptr;
+        if (!plan_.beats.empty() && b.song_beat <= plan_.beats.back().song_beat) return nullptr;
         if (t.has(Time)) {
             double time = 0;
             if (!parse_number(t.value[Time], time) || time < 0 || (last_time_ && time < *last_time_)) return nullptr;
@@ -213,8 +220,8 @@ bool element(Scanner& in, Beats& beats) {
     Tag p;
     if (!in.newline() || !in.tag(p, kInnerPartnerAttrs) || p.name != "PartnerStep" || !p.closed || !in.newline()) return false;
     PlanStep ps;
-    ps.move_beat = b->leader->move_beat;
-    if (p.has(MoveBeat) && !integer(p.value[MoveBeat], 1, kMaxMoveBeats, ps.move_beat)) return false;
+    ps.beat_in_move = b->leader->beat_in_move;
+    if (p.has(MoveBeat) && !beat_number(p.value[MoveBeat], kMaxMoveBeats, ps.beat_in_move)) return false;
     if (!step_body(p, ps)) return false;
     b->partner = std::move(ps);
     return in.literal("</LeaderStep>") && in.newline();

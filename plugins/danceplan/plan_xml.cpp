@@ -19,6 +19,11 @@ namespace {
 
 constexpr long long kMaxBeat = std::numeric_limits<int>::max();
 
+// A DanceBeat or MoveBeat attribute (1..max in the file) as the 0-based index the types keep.
+int beat_number(const XmlFile& f, const XMLElement& e, const char* name, long long max) {
+    return f.integer(e, name, 1, max) - 1;
+}
+
 IKHand ik_code(const XmlFile& f, const XMLElement& e) {
     return IKHand(f.integer(e, "IK", 0, 3));
 }
@@ -43,30 +48,30 @@ public:
         f_.check_attributes(e, {"DanceBeat", "ParentMove", "MoveBeat", "Foot", "X", "Z", "Rot", "IK", "IKTarget", "IKGrip", "Time"});
         PlanBeat& b = start(e);
         PlanStep s;
-        s.move_beat = f_.integer(e, "MoveBeat", 1, kMaxMoveBeats);
+        s.beat_in_move = beat_number(f_, e, "MoveBeat", kMaxMoveBeats);
         read_step_body(f_, e, s, false);
         b.leader = std::move(s);
         f_.for_each_child(e, {"PartnerStep", "AndStep", "PartnerAndStep"}, [&](const XMLElement& p) {
             const std::string_view name = p.Name();
             if (name != "PartnerStep") return and_step(b, p, name == "AndStep");
-            if (b.partner) f_.fail(p, "second <PartnerStep> on beat " + std::to_string(b.beat) + " (expected at most one)");
+            if (b.partner) f_.fail(p, "second <PartnerStep> on beat " + std::to_string(dance_beat(b)) + " (expected at most one)");
             f_.check_attributes(p, {"ParentMove", "Foot", "X", "Z", "Rot", "IK", "IKTarget", "IKGrip", "MoveBeat"});
             PlanStep ps;
-            ps.move_beat = p.Attribute("MoveBeat") ? f_.integer(p, "MoveBeat", 1, kMaxMoveBeats) : b.leader->move_beat;
+            ps.beat_in_move = p.Attribute("MoveBeat") ? beat_number(f_, p, "MoveBeat", kMaxMoveBeats) : b.leader->beat_in_move;
             read_step_body(f_, p, ps, false);
             b.partner = std::move(ps);
         });
         if (b.partner_and && !b.partner)
-            f_.fail(e, "<PartnerAndStep> on beat " + std::to_string(b.beat) + " without a <PartnerStep> (expected the partner's step on the beat first)");
-        if (b.leader_and) b.leader_and->move_beat = b.leader->move_beat;
-        if (b.partner_and) b.partner_and->move_beat = b.partner->move_beat;
+            f_.fail(e, "<PartnerAndStep> on beat " + std::to_string(dance_beat(b)) + " without a <PartnerStep> (expected the partner's step on the beat first)");
+        if (b.leader_and) b.leader_and->beat_in_move = b.leader->beat_in_move;
+        if (b.partner_and) b.partner_and->beat_in_move = b.partner->beat_in_move;
     }
 
     // <AndStep> (the leader's) or <PartnerAndStep>: the step on the "and" after the beat, of the
     // same move and MoveBeat as the beat's step; a real step (Foot 0 or 1).
     void and_step(PlanBeat& b, const XMLElement& p, bool leader) {
         std::optional<PlanStep>& slot = leader ? b.leader_and : b.partner_and;
-        if (slot) f_.fail(p, "second <" + std::string(p.Name()) + "> on beat " + std::to_string(b.beat) + " (expected at most one)");
+        if (slot) f_.fail(p, "second <" + std::string(p.Name()) + "> on beat " + std::to_string(dance_beat(b)) + " (expected at most one)");
         f_.check_attributes(p, {"ParentMove", "Foot", "X", "Z", "Rot", "IK", "IKTarget", "IKGrip"});
         f_.for_each_child(p, {}, [](const XMLElement&) {});
         PlanStep s;
@@ -80,7 +85,7 @@ public:
         PlanBeat& b = start(e);
         f_.for_each_child(e, {}, [](const XMLElement&) {});
         PlanStep s;
-        s.move_beat = f_.integer(e, "MoveBeat", 1, kMaxMoveBeats);
+        s.beat_in_move = beat_number(f_, e, "MoveBeat", kMaxMoveBeats);
         read_step_body(f_, e, s, false);
         b.partner = std::move(s);
     }
@@ -95,10 +100,10 @@ private:
     PlanBeat& start(const XMLElement& e) {
         PlanBeat b;
         b.line = e.GetLineNum();
-        b.beat = f_.integer(e, "DanceBeat", 1, kMaxBeat);
-        if (!plan_.beats.empty() && b.beat <= plan_.beats.back().beat)
-            f_.fail(e, "DanceBeat=\"" + std::to_string(b.beat) + "\" does not follow DanceBeat=\"" +
-                           std::to_string(plan_.beats.back().beat) + "\" (expected increasing beats, one element each)");
+        b.song_beat = beat_number(f_, e, "DanceBeat", kMaxBeat);
+        if (!plan_.beats.empty() && b.song_beat <= plan_.beats.back().song_beat)
+            f_.fail(e, "DanceBeat=\"" + std::to_string(dance_beat(b)) + "\" does not follow DanceBeat=\"" +
+                           std::to_string(dance_beat(plan_.beats.back())) + "\" (expected increasing beats, one element each)");
         b.time = f_.opt_number(e, "Time");
         if (b.time) {
             if (*b.time < 0) f_.fail(e, "Time=\"" + format_number(*b.time) + "\" is negative (expected seconds >= 0)");
@@ -234,9 +239,9 @@ std::string save_plan(const DancePlan& plan) {
         if (b.leader) {
             const PlanStep& l = *b.leader;
             out += "<LeaderStep";
-            attr_int(out, "DanceBeat", b.beat);
+            attr_int(out, "DanceBeat", dance_beat(b));
             attr(out, "ParentMove", l.move);
-            attr_int(out, "MoveBeat", l.move_beat);
+            attr_int(out, "MoveBeat", move_beat(l));
             attr_int(out, "Foot", l.foot);
             attr(out, "X", l.x);
             attr(out, "Z", l.z);
@@ -255,7 +260,7 @@ std::string save_plan(const DancePlan& plan) {
                 step_body(out, p);
                 attr_int(out, "IK", int(p.ik.hand));
                 ik_target(out, p);
-                if (p.move_beat != l.move_beat) attr_int(out, "MoveBeat", p.move_beat);
+                if (p.beat_in_move != l.beat_in_move) attr_int(out, "MoveBeat", move_beat(p));
                 out += " />\n";
             }
             and_steps(out, b);
@@ -263,9 +268,9 @@ std::string save_plan(const DancePlan& plan) {
         } else if (b.partner) {
             const PlanStep& p = *b.partner;
             out += "<PartnerStep";
-            attr_int(out, "DanceBeat", b.beat);
+            attr_int(out, "DanceBeat", dance_beat(b));
             attr(out, "ParentMove", p.move);
-            attr_int(out, "MoveBeat", p.move_beat);
+            attr_int(out, "MoveBeat", move_beat(p));
             attr_int(out, "Foot", p.foot);
             attr(out, "X", p.x);
             attr(out, "Z", p.z);
@@ -276,7 +281,7 @@ std::string save_plan(const DancePlan& plan) {
             out += " />\n";
         } else {
             out += "<EmptyBeat";
-            attr_int(out, "DanceBeat", b.beat);
+            attr_int(out, "DanceBeat", dance_beat(b));
             time(out, b);
             out += " />\n";
         }

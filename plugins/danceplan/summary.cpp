@@ -32,9 +32,9 @@ PlanSummary summarize(const DancePlan& plan) {
     const PlanStep* pl = nullptr;
     const PlanStep* pp = nullptr;
     for (const PlanBeat& b : plan.beats) {
-        if (b.leader && (!pl || b.leader->move_beat == 1 || b.leader->move != pl->move || b.leader->move_beat <= pl->move_beat))
+        if (b.leader && (!pl || b.leader->beat_in_move == 0 || b.leader->move != pl->move || b.leader->beat_in_move <= pl->beat_in_move))
             count_use(s.leader_moves, b.leader->move);
-        if (b.partner && (!pp || b.partner->move_beat == 1 || b.partner->move != pp->move || b.partner->move_beat <= pp->move_beat))
+        if (b.partner && (!pp || b.partner->beat_in_move == 0 || b.partner->move != pp->move || b.partner->beat_in_move <= pp->beat_in_move))
             count_use(s.partner_moves, b.partner->move);
         pl = b.leader ? &*b.leader : nullptr;
         pp = b.partner ? &*b.partner : nullptr;

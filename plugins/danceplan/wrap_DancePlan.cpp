@@ -17,7 +17,7 @@ const std::shared_ptr<DancePlan>& self(lua_State* L) { return lua::check_object<
 void push_step(lua_State* L, const PlanStep& s) {
     lua_createtable(L, 0, 8);
     lua::set_field(L, "move", s.move);
-    lua::set_field(L, "move_beat", s.move_beat);
+    lua::set_field(L, "move_beat", move_beat(s));  // 1-based, as the file
     lua::set_field(L, "foot", s.foot);
     lua::set_field(L, "x", s.x);
     lua::set_field(L, "z", s.z);
@@ -30,7 +30,7 @@ void push_step(lua_State* L, const PlanStep& s) {
 // steps on the "and" after the beat, or nil}
 void push_beat(lua_State* L, const DancePlan& plan, const PlanBeat& b) {
     lua_createtable(L, 0, 6);
-    lua::set_field(L, "beat", b.beat);
+    lua::set_field(L, "beat", dance_beat(b));
     lua::set_field(L, "time", plan.time_of(b));
     const std::pair<const char*, const std::optional<PlanStep>*> steps[] = {
         {"leader", &b.leader}, {"partner", &b.partner}, {"leader_and", &b.leader_and}, {"partner_and", &b.partner_and}};

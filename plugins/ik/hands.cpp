@@ -754,7 +754,7 @@ PlanKeys keys_from_plan(const DancePlan& plan, const Song* song) {
     for (size_t i = 0; i < n; ++i) {
         const PlanBeat& b = plan.beats[i];
         double t0 = clock.time(b);
-        double t1 = i + 1 < n ? clock.time(plan.beats[i + 1]) : clock.time(double(b.beat));
+        double t1 = i + 1 < n ? clock.time(plan.beats[i + 1]) : clock.time(double(b.song_beat + 1));
         for (bool leader : {true, false}) {
             const PlanStep* step = i > 0 ? held_through_pause(step_of(i - 1, leader), step_of(i, leader), step_of(i + 1, leader))
                                          : step_of(i, leader);

@@ -41,14 +41,14 @@ std::vector<Group> group_beats(const DancePlan& plan, const Footprints& prints) 
     for (const PlanBeat& b : plan.beats) {
         bool starts = groups.empty();
         if (b.leader && !groups.empty())
-            starts = b.leader->move_beat == 1 || b.leader->move != groups.back().leader;
+            starts = b.leader->beat_in_move == 0 || b.leader->move != groups.back().leader;
         if (starts) {
             groups.push_back({});
-            groups.back().first = b.beat;
+            groups.back().first = b.song_beat + 1;
             if (b.leader) groups.back().leader = b.leader->move;
         }
         Group& g = groups.back();
-        g.last = b.beat;
+        g.last = b.song_beat + 1;
         if (b.partner && g.partner.find(b.partner->move) == std::string::npos)
             g.partner += (g.partner.empty() ? "" : ", ") + b.partner->move;
     }

@@ -44,9 +44,9 @@ std::vector<Run> runs(const DancePlan& plan, bool leader) {
     for (const PlanBeat& b : plan.beats) {
         const auto& step = leader ? b.leader : b.partner;
         if (!step) continue;
-        bool joins = !out.empty() && out.back().move == step->move && step->move_beat != 1;
-        if (joins) out.back().last = b.beat;
-        else out.push_back({b.beat, b.beat, step->move});
+        bool joins = !out.empty() && out.back().move == step->move && step->beat_in_move != 0;
+        if (joins) out.back().last = b.song_beat + 1;
+        else out.push_back({b.song_beat + 1, b.song_beat + 1, step->move});
     }
     return out;
 }
@@ -68,7 +68,7 @@ void block(Drawing& d, int first, int last, float y, float h, Rgba fill, const s
 } // namespace
 
 Drawing overview_drawing(const DancePlan& plan, const std::vector<Section>& sections) {
-    int beats = plan.beats.empty() ? 1 : std::max(1, plan.beats.back().beat);
+    int beats = plan.beats.empty() ? 1 : std::max(1, plan.beats.back().song_beat + 1);
     for (const Section& s : sections) beats = std::max(beats, int(s.beat) + 1);
     int rows = (beats + kOverviewBeatsPerRow - 1) / kOverviewBeatsPerRow;
     std::vector<Run> leader = runs(plan, true), partner = runs(plan, false);

@@ -37,7 +37,7 @@ const PlanBeat* beat_at(const Couple& c, double t) {
     if (!c.plan) return nullptr;
     const PlanBeat* cur = nullptr;
     for (const PlanBeat& b : c.plan->beats) {
-        if (c.beat_time(b.beat) <= t + 1e-6) cur = &b;
+        if (c.clock.time(b) <= t + 1e-6) cur = &b;
         else break;
     }
     return cur;
@@ -91,11 +91,11 @@ Hud hud_at(const Couple& c, double t) {
     if (const PlanBeat* b = beat_at(c, t)) {
         char buf[32];
         if (b->leader) {
-            std::snprintf(buf, sizeof buf, " (%d)", b->leader->move_beat);
+            std::snprintf(buf, sizeof buf, " (%d)", b->leader->beat_in_move + 1);
             h.leader_move = b->leader->move + buf;
         }
         if (b->partner) {
-            std::snprintf(buf, sizeof buf, " (%d)", b->partner->move_beat);
+            std::snprintf(buf, sizeof buf, " (%d)", b->partner->beat_in_move + 1);
             h.partner_move = b->partner->move + buf;
         }
     }

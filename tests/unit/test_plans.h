@@ -33,7 +33,7 @@ struct MovePair {
     std::vector<S> partner_steps;
 };
 
-// A plan dancing the pairs one after another from song beat `first_beat`.
+// A plan dancing the pairs one after another from DanceBeat `first_beat` (1-based, as the file).
 inline DancePlan make_plan(const std::vector<MovePair>& moves, int first_beat = 1) {
     DancePlan plan;
     plan.beats_per_second = 2;
@@ -42,10 +42,10 @@ inline DancePlan make_plan(const std::vector<MovePair>& moves, int first_beat = 
         ++plan.moves;
         for (size_t i = 0; i < m.leader_steps.size(); ++i, ++beat) {
             PlanBeat b;
-            b.beat = beat;
+            b.song_beat = beat - 1;
             auto step = [&](const std::string& move, const S& s) {
                 PlanStep p;
-                p.move = move, p.move_beat = int(i) + 1, p.foot = s.foot, p.x = s.x, p.z = s.z, p.rot = s.rot;
+                p.move = move, p.beat_in_move = int(i), p.foot = s.foot, p.x = s.x, p.z = s.z, p.rot = s.rot;
                 return p;
             };
             b.leader = step(m.leader, m.leader_steps[i]);

@@ -26,7 +26,7 @@ struct DancedMove {
 inline std::vector<DancedMove> danced_moves(const DancePlan& p) {
     std::vector<DancedMove> out;
     for (const PlanBeat& b : p.beats)
-        if (b.leader && b.leader->move_beat == 1) out.push_back({b.leader->move, b.partner ? b.partner->move : "", b.beat});
+        if (b.leader && b.leader->beat_in_move == 0) out.push_back({b.leader->move, b.partner ? b.partner->move : "", dance_beat(b)});
     return out;
 }
 
@@ -48,7 +48,7 @@ inline bool usable(const Rules& r, const Combo& c) {
 inline void check_plan_properties(const DancePlan& p, const Rules& r, const MoveSet& m, int song_beats) {
     // One leader step on every beat from 1, at most one partner step; the beats cover the song.
     for (size_t i = 0; i < p.beats.size(); ++i) {
-        REQUIRE(p.beats[i].beat == int(i) + 1);
+        REQUIRE(p.beats[i].song_beat == int(i));
         REQUIRE(p.beats[i].leader);
     }
     REQUIRE(p.still_beats);
@@ -61,10 +61,10 @@ inline void check_plan_properties(const DancePlan& p, const Rules& r, const Move
             if (!step) continue;
             const Move* mv = m.find(step->move);
             REQUIRE(mv);
-            REQUIRE(step->move_beat <= mv->beats);
+            REQUIRE(move_beat(*step) <= mv->beats);
             const MoveStep* ms = nullptr;
             for (const MoveStep& s : mv->steps)
-                if (s.beat == step->move_beat && !s.half) ms = &s;
+                if (s.beat == move_beat(*step) && !s.half) ms = &s;
             if (!ms) {
                 REQUIRE(step->foot == kFootNone);
                 continue;
@@ -76,17 +76,17 @@ inline void check_plan_properties(const DancePlan& p, const Rules& r, const Move
             bool ik_on = who == 1 ? r.find(b.leader->move)->ik : r.find(step->move)->ik;
             REQUIRE(step->ik.hand == (ik_on ? ms->ik.hand : IKHand::None));
         }
-        if (b.partner) REQUIRE(b.partner->move_beat == b.leader->move_beat);
+        if (b.partner) REQUIRE(b.partner->beat_in_move == b.leader->beat_in_move);
         // The steps on the "and": there exactly where the move has a half-beat step, as written.
         for (int who = 0; who < 2; ++who) {
             const auto& step = who == 0 ? b.leader : b.partner;
             const auto& half = who == 0 ? b.leader_and : b.partner_and;
             if (!step) continue;
-            const MoveStep* ms = m.find(step->move)->and_step(step->move_beat);
+            const MoveStep* ms = m.find(step->move)->and_step(move_beat(*step));
             REQUIRE(bool(half) == bool(ms));
             if (!ms) continue;
             REQUIRE(half->foot == ms->foot);
-            REQUIRE(half->move_beat == step->move_beat);
+            REQUIRE(half->beat_in_move == step->beat_in_move);
             REQUIRE(half->x == ms->dir_x * (ms->override_x ? *ms->override_x : m.find(step->move)->size_x));
             REQUIRE(half->z == ms->dir_z * (ms->override_z ? *ms->override_z : m.find(step->move)->size_z));
             REQUIRE(half->rot == ms->rot);
@@ -97,10 +97,10 @@ inline void check_plan_properties(const DancePlan& p, const Rules& r, const Move
     for (size_t i = 1; i < p.beats.size(); ++i) {
         const PlanStep& a = *p.beats[i - 1].leader;
         const PlanStep& b = *p.beats[i].leader;
-        if (b.move_beat == 1) REQUIRE(a.move_beat == m.find(a.move)->beats);
-        else REQUIRE((b.move == a.move && b.move_beat == a.move_beat + 1));
+        if (move_beat(b) == 1) REQUIRE(move_beat(a) == m.find(a.move)->beats);
+        else REQUIRE((b.move == a.move && b.beat_in_move == a.beat_in_move + 1));
     }
-    if (!p.beats.empty()) REQUIRE(p.beats.back().leader->move_beat == m.find(p.beats.back().leader->move)->beats);
+    if (!p.beats.empty()) REQUIRE(move_beat(*p.beats.back().leader) == m.find(p.beats.back().leader->move)->beats);
 
     std::vector<DancedMove> moves = danced_moves(p);
     REQUIRE(int(moves.size()) == p.moves);

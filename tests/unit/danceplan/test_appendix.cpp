@@ -93,12 +93,12 @@ TEST_CASE("the appendix plan loads unchanged and saves back byte for byte" * doc
     CHECK(!p.seed);
     REQUIRE(p.beats.size() == 16);
     const PlanBeat& b9 = p.beats[8];
-    CHECK(b9.beat == 9);
+    CHECK(b9.song_beat == 8);  // DanceBeat 9
     CHECK(b9.line == 27);
     CHECK(b9.leader->move == "Mambo");
-    CHECK(b9.leader->move_beat == 1);
+    CHECK(b9.leader->beat_in_move == 0);  // MoveBeat 1
     CHECK(b9.partner->move == "TurnRight");
-    CHECK(b9.partner->move_beat == 1);
+    CHECK(b9.partner->beat_in_move == 0);
     CHECK(b9.partner->ik.hand == IKHand::None);
     CHECK(p.beats[0].partner->ik.hand == IKHand::Both);
     CHECK(p.beats[14].partner->rot == -179);

@@ -72,9 +72,9 @@ TEST_CASE("check refuses a partner step whose X, Z, IK or MoveBeat leaves the mo
     k.hand = k.hand == IKHand::Left ? IKHand::Right : IKHand::Left;
     only_partner_error_at_beat_3(ik, std::string("IK=") + ik_hand_name(k.hand));
     DancePlan beat = p;
-    beat.beats[2].partner->move_beat += 1;
-    only_partner_error_at_beat_3(beat, "partner MoveBeat=" + std::to_string(beat.beats[2].partner->move_beat) +
-                                           " differs from the leader's " + std::to_string(p.beats[2].leader->move_beat));
+    beat.beats[2].partner->beat_in_move += 1;
+    only_partner_error_at_beat_3(beat, "partner MoveBeat=" + std::to_string(move_beat(*beat.beats[2].partner)) +
+                                           " differs from the leader's " + std::to_string(move_beat(*p.beats[2].leader)));
 }
 
 // Active="False" takes a move out of generation; a plan that still dances it is refused.
@@ -89,7 +89,7 @@ TEST_CASE("check refuses a leader move that the rules mark inactive") {
     // The plan's second move (after the first one's 8 beats) made inactive.
     REQUIRE(p.beats.size() > 8);
     REQUIRE(p.beats[8].leader);
-    REQUIRE(p.beats[8].leader->move_beat == 1);
+    REQUIRE(p.beats[8].leader->beat_in_move == 0);
     const std::string second = p.beats[8].leader->move;
     r.graph[size_t(r.index(second))].active = false;
     auto problems = check_plan(p, r, m);

@@ -93,7 +93,7 @@ TEST_CASE("random plans, with entities and non-ASCII names, load the same either
         int beat = 0;
         for (int k = int(rng.below(20)); k > 0; --k) {
             PlanBeat b;
-            b.beat = beat += 1 + int(rng.below(2));
+            b.song_beat = beat += 1 + int(rng.below(2));
             PlanStep s;
             s.move = names[rng.below(5)];
             s.foot = int(rng.below(3));

@@ -24,7 +24,7 @@ DancePlan random_plan(Random& rng) {
     auto step = [&] {
         PlanStep s;
         s.move = names[rng.below(5)];
-        s.move_beat = 1 + int(rng.below(8));
+        s.beat_in_move = int(rng.below(8));
         s.foot = int(rng.below(3));
         s.x = (rng.uniform() - 0.5) * 100;
         s.z = double(int(rng.below(41)) - 20);
@@ -38,7 +38,7 @@ DancePlan random_plan(Random& rng) {
     for (int i = 0; i < n; ++i) {
         PlanBeat b;
         beat += 1 + int(rng.below(2));
-        b.beat = beat;
+        b.song_beat = beat - 1;
         if (rng.below(3)) b.time = (time += rng.uniform());
         unsigned kind = rng.below(4);
         if (kind != 3) b.leader = step();
@@ -80,10 +80,10 @@ TEST_CASE("a generated plan round-trips and carries its extension attributes") {
 TEST_CASE("partner-only and empty beats use the extension elements") {
     DancePlan p;
     PlanBeat a;
-    a.beat = 1;
-    a.partner = PlanStep{"Mambo_P", 3, 1, -20, 20, 0, {IKHand::Both, "Opposite"}};
+    a.song_beat = 0;
+    a.partner = PlanStep{"Mambo_P", 2, 1, -20, 20, 0, {IKHand::Both, "Opposite"}};
     PlanBeat b;
-    b.beat = 2;
+    b.song_beat = 1;
     b.time = 1.5;
     p.beats = {a, b};
     std::string bytes = save_plan(p);
@@ -110,9 +110,9 @@ TEST_CASE("the grip: <IK Grip> in the moves file, IKGrip in the plan only when n
 
     DancePlan p;
     PlanBeat a;
-    a.beat = 1;
-    a.leader = PlanStep{"Mambo", 1, 0, 20, -20, 0, {IKHand::Both, "Opposite", Grip::Closed}};
-    a.partner = PlanStep{"Mambo_P", 1, 1, -20, 20, 0, {IKHand::Both, "Opposite"}};
+    a.song_beat = 0;
+    a.leader = PlanStep{"Mambo", 0, 0, 20, -20, 0, {IKHand::Both, "Opposite", Grip::Closed}};
+    a.partner = PlanStep{"Mambo_P", 0, 1, -20, 20, 0, {IKHand::Both, "Opposite"}};
     p.beats = {a};
     std::string bytes = save_plan(p);
     CHECK(bytes.find("Rot=\"0\" IK=\"1\" IKGrip=\"closed\">") != std::string::npos);

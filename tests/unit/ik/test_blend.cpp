@@ -72,7 +72,7 @@ TEST_CASE("keys: the plan's IK states become spans per dancer and hand") {
     plan.beats_per_second = 2;  // a beat every 0.5 s from beat 1 at 0
     for (int b = 1; b <= 8; ++b) {
         duet::PlanBeat beat;
-        beat.beat = b;
+        beat.song_beat = b - 1;
         duet::PlanStep step;
         step.foot = duet::kFootLeft;
         beat.leader = step;
@@ -102,7 +102,7 @@ TEST_CASE("keys: a pause inside a hold keeps the hold; a pause between different
     // Beats 1-3 cup, 4 a pause (no IK of its own), 5-7 cup, 8 a pause, 9 closed, 10 a pause, 11 none.
     for (int b = 1; b <= 11; ++b) {
         duet::PlanBeat beat;
-        beat.beat = b;
+        beat.song_beat = b - 1;
         duet::PlanStep step;
         step.foot = b == 4 || b == 8 || b == 10 ? duet::kFootNone : duet::kFootLeft;
         beat.leader = step;

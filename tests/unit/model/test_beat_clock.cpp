@@ -43,10 +43,10 @@ DancePlan hand_written_plan(int beats) {
     plan.beats_per_second = 1;  // not the song's tempo: the song must win
     for (int i = 1; i <= beats; ++i) {
         PlanBeat b;
-        b.beat = i;
+        b.song_beat = i - 1;
         PlanStep s;
         s.move = "Walk";
-        s.move_beat = i;
+        s.beat_in_move = i - 1;
         s.foot = i % 2 ? kFootLeft : kFootRight;
         s.x = 10;
         s.z = i % 2 ? -20 : 20;

@@ -221,7 +221,7 @@ TEST_CASE("bad options and plans are refused with a message") {
     CHECK_THROWS_WITH_AS(make_footplans(plan, steady(120, 8), o), doctest::Contains("stance_ratio"), Error);
     DancePlan bad = plan;
     bad.source = "x.xml";
-    bad.beats[3].beat = 2;
+    bad.beats[3].song_beat = 1;  // DanceBeat 2, after beat 3
     bad.beats[3].line = 12;
     CHECK_THROWS_WITH_AS(make_footplans(bad, steady(120, 8), {}), doctest::Contains("x.xml:12"), Error);
 }

@@ -14,7 +14,7 @@ namespace {
 std::vector<ReachWarning> warnings(double distance, int first) {
     DancePlan plan = make_plan({{"Mambo", test::mambo(), "Mambo_P", test::mambo_p()}});
     for (PlanBeat& b : plan.beats)
-        if (b.partner && b.beat >= first) b.partner->ik.hand = IKHand::Both;
+        if (b.partner && dance_beat(b) >= first) b.partner->ik.hand = IKHand::Both;
     FootplanOptions o;
     o.distance = distance;
     const FootplanResult r = make_footplans(plan, steady(120, 8), o);

@@ -8,11 +8,12 @@
 
 namespace duet::viewer::plans {
 
+// `move_beat` is 1-based, as the plan file's MoveBeat.
 inline PlanStep step(const char* move, int move_beat, int foot, double x, double z, double rot = 0,
                      IKHand hand = IKHand::None) {
     PlanStep s;
     s.move = move;
-    s.move_beat = move_beat;
+    s.beat_in_move = move_beat - 1;
     s.foot = foot;
     s.x = x;
     s.z = z;
@@ -33,7 +34,7 @@ inline DancePlan mambo_plan(int repeats = 1) {
         const int lf[8] = {0, 1, 0, 2, 1, 0, 1, 2};
         for (int i = 0; i < 8; ++i, ++beat) {
             PlanBeat b;
-            b.beat = beat;
+            b.song_beat = beat - 1;
             b.leader = step("Mambo", i + 1, lf[i], lx[i], lz[i], 0, IKHand::Both);
             // The partner mirrors: her right foot steps back when his left steps forward.
             b.partner = step("Mambo_P", i + 1, lf[i] == 2 ? 2 : 1 - lf[i], -lx[i], -lz[i], 0, IKHand::Both);

@@ -39,7 +39,7 @@ TEST_CASE("the leader's Mambo lands where docs/formats.md's worked example says"
 TEST_CASE("the partner starts 70 cm away facing the leader, and her steps are in her own frame") {
     DancePlan plan;
     PlanBeat b;
-    b.beat = 1;
+    b.song_beat = 0;
     b.partner = plans::step("Forward_P", 1, kFootLeft, 20, -20);  // 20 forward, 20 to her left
     plan.beats.push_back(b);
     FootplanOptions no_correction;  // a one-step move that does not return: keep where it goes
@@ -61,9 +61,9 @@ TEST_CASE("the partner starts 70 cm away facing the leader, and her steps are in
 TEST_CASE("a step's Rot turns the foot relative to the support foot, and later steps follow it") {
     DancePlan plan;
     PlanBeat b1, b2;
-    b1.beat = 1;
+    b1.song_beat = 0;
     b1.leader = plans::step("Turn", 1, kFootLeft, 0, -20, 90);  // left turns a quarter to the left
-    b2.beat = 2;
+    b2.song_beat = 1;
     b2.leader = plans::step("Turn", 2, kFootRight, 30, 0, 0);   // right steps 30 along the left's heading
     plan.beats = {b1, b2};
     FootplanOptions no_correction;  // the move turns on purpose: keep its drift

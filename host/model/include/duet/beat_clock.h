@@ -6,13 +6,13 @@
 //     is that beat's time exactly; anything else goes through Song::time_at_beat (between beats
 //     through the tempo map, past the ends at the nearest tempo);
 //  2. else a time written in the plan for that beat (a plan file's Time attribute);
-//  3. else the plan's BeatsPerSecond, beat 1 at time 0;
+//  3. else the plan's BeatsPerSecond, song beat 0 (the file's DanceBeat 1) at time 0;
 //  4. else (neither) the song's tempo map, else 120 bpm.
 // So a plan made for a song agrees with it everywhere, and a hand-written plan without times
 // danced to a song with tempo changes follows the song's tempo.
 //
-// Beats here are 0-based song beat indices, fractional where needed (duet/song.h); a plan's
-// DanceBeat is 1-based (time(const PlanBeat&) converts).
+// Beats here are 0-based song beat indices, fractional where needed (duet/song.h), as a plan's
+// PlanBeat::song_beat is.
 #pragma once
 
 #include "duet/danceplan.h"
@@ -29,8 +29,8 @@ public:
 
     // Seconds of a fractional 0-based song beat.
     double time(double beat) const;
-    // Seconds of a plan beat (its DanceBeat).
-    double time(const PlanBeat& b) const { return time(double(b.beat - 1)); }
+    // Seconds of a plan beat.
+    double time(const PlanBeat& b) const { return time(double(b.song_beat)); }
     // The fractional 0-based beat at a time; the inverse of time().
     double beat_at(double seconds) const;
     // The tempo at a time, in (counted) beats per minute: 60 over the length of the beat there.

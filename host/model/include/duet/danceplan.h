@@ -8,6 +8,11 @@
 // support foot, in the support foot's frame (+x forward, +z right, centimetres), already
 // multiplied out (direction x size); rot is the active foot's yaw relative to the support foot,
 // degrees, (-180, 180]. Each dancer's step is in that dancer's own frame.
+//
+// Beats are 0-based here, like every beat inside the types (Song, BeatClock, Footstep): the plan
+// file's 1-based DanceBeat and MoveBeat are converted where the file is read and written
+// (plugins/danceplan/plan_xml.cpp, plan_scan.cpp), in messages that quote them, and at the Lua
+// bindings, which show them 1-based as the file does.
 #pragma once
 
 #include <cstdint>
@@ -55,7 +60,7 @@ constexpr int kFootNone = 2;  // a null step: nobody moves on this beat
 // One dancer's step on one beat.
 struct PlanStep {
     std::string move;   // the move this step belongs to (ParentMove)
-    int move_beat = 1;  // 1-based beat inside that move (MoveBeat)
+    int beat_in_move = 0;  // 0-based beat inside that move (the file's MoveBeat - 1)
     int foot = kFootNone;
     double x = 0, z = 0, rot = 0;
     IKState ik;
@@ -64,7 +69,7 @@ struct PlanStep {
 
 // One beat of the plan: a leader step and a partner step, each present or absent.
 struct PlanBeat {
-    int beat = 1;                 // DanceBeat: the 1-based beat of the song
+    int song_beat = 0;            // 0-based song beat index (the file's DanceBeat - 1)
     std::optional<double> time;   // seconds from the start of the song (our files' Time)
     std::optional<PlanStep> leader;
     std::optional<PlanStep> partner;
@@ -75,10 +80,14 @@ struct PlanBeat {
     int line = 0;                 // where it was read from (0: made in memory); not compared
 
     bool operator==(const PlanBeat& o) const {
-        return beat == o.beat && time == o.time && leader == o.leader && partner == o.partner &&
+        return song_beat == o.song_beat && time == o.time && leader == o.leader && partner == o.partner &&
                leader_and == o.leader_and && partner_and == o.partner_and;
     }
 };
+
+// The plan file's 1-based numbers, for the file itself and for messages that quote it.
+inline int dance_beat(const PlanBeat& b) { return b.song_beat + 1; }    // DanceBeat
+inline int move_beat(const PlanStep& s) { return s.beat_in_move + 1; }  // MoveBeat
 
 struct DancePlan {
     int moves = 0;                      // Moves: number of leader moves in the plan
@@ -95,7 +104,7 @@ struct DancePlan {
                song == o.song && still_beats == o.still_beats && beats == o.beats;
     }
 
-    // A beat's time: its own, else from BeatsPerSecond counted from beat 1 at time 0.
+    // A beat's time: its own, else from BeatsPerSecond counted from song beat 0 at time 0.
     double time_of(const PlanBeat& b) const;
     // The song's beat count the plan covers: the last beat plus the still beats after it.
     int song_beats() const;
