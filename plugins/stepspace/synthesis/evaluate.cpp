@@ -30,10 +30,18 @@ struct FootFrames {
     std::vector<double> yaw;
 };
 
-// Horizontal path length of the ankle over frames [a, b].
-double path_length(const std::vector<glm::dvec2>& p, int a, int b) {
+// Horizontal path length of the foot's contact point over frames [a, b]: from each frame to the
+// next, how far the lower of ankle and toe (in the earlier frame) moves on the floor. A foot that
+// rolls up onto its ball before lifting off (its ankle rising and moving back a few cm about a
+// still toe) does not slide; the ankle's path counted that roll as slide, which made the plant
+// flatten every heel rise. A flat foot skating moves both points, and counts.
+double contact_path_length(const FootFrames& foot, int a, int b) {
     double len = 0;
-    for (int f = std::max(a, 0); f < b && f + 1 < int(p.size()); ++f) len += glm::length(p[size_t(f + 1)] - p[size_t(f)]);
+    for (int f = std::max(a, 0); f < b && f + 1 < int(foot.ankle3.size()); ++f) {
+        const std::vector<glm::dvec3>& p = foot.toe3[size_t(f)].y < foot.ankle3[size_t(f)].y ? foot.toe3 : foot.ankle3;
+        const glm::dvec3 d = p[size_t(f + 1)] - p[size_t(f)];
+        len += std::hypot(d.x, d.z);
+    }
     return len;
 }
 
@@ -150,16 +158,16 @@ DancerEvaluation evaluate_dancer(const Motion& m, const DancerFootplan* plan, co
             double from = 0;
             for (const Footstep& st : plan->steps) {
                 if (int(st.foot) != s) continue;
-                slide.add(path_length(feet[s].ankle, frame_after(from, dt, n), frame_before(st.lift_off, dt, n)));
+                slide.add(contact_path_length(feet[s], frame_after(from, dt, n), frame_before(st.lift_off, dt, n)));
                 from = st.touch_down;
             }
-            slide.add(path_length(feet[s].ankle, frame_after(from, dt, n), n - 1));
+            slide.add(contact_path_length(feet[s], frame_after(from, dt, n), n - 1));
         }
     } else {
         Stat beat;
         std::vector<double> offsets;
         for (const Contact& c : contacts) {
-            slide.add(path_length(feet[int(c.foot)].ankle, c.first, c.last));
+            slide.add(contact_path_length(feet[int(c.foot)], c.first, c.last));
             if (song && !song->beats.empty()) {
                 const double t = c.first * dt;  // captured feet never rest to half a millimetre
                 auto it = std::lower_bound(song->beats.begin(), song->beats.end(), t, [](const Beat& b, double x) { return b.time < x; });

@@ -10,8 +10,9 @@
 //    and toe within 0.05 cm of where they stand two frames into the contact): the detector's start can be a
 //    frame early (a foot coming straight down barely moves horizontally) or late (its speed is
 //    a central difference);
-//  - slide: the horizontal path length of the ankle during each planned stance (the frames from
-//    a touch-down, or time 0, to the foot's next lift-off, or the end).
+//  - slide: the horizontal path length of the foot's contact point (per frame, the lower of ankle
+//    and toe) during each planned stance (the frames from a touch-down, or time 0, to the foot's
+//    next lift-off, or the end): a heel rising about a still ball does not slide.
 // Without a footplan (reference clips) the stances are the detected contacts, and with a song
 // each contact's start is compared with its nearest beat.
 // Always: root drift (the root's horizontal distance from its first to its last frame), root

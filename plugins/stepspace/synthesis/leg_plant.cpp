@@ -29,7 +29,32 @@ struct Plant {
     FootPlacement at;            // the footprint
     glm::dvec3 ankle;            // the held ankle
     glm::dquat foot;             // the held world orientation of the foot
+    glm::dquat source;           // the motion's foot at mid-stance, which `foot` is turned from
 };
+
+// The pose of a planted foot at time t. Up to mid-stance it is the held pose. From there on it
+// keeps the motion's heel rise: when the motion's ankle-to-ball line pitches further down than
+// at mid-stance (the heel coming up before the lift-off), the held foot pitches as much about
+// its ball (the toe joint), which stays where it is. So the example's roll reaches the lift-off
+// and the swing after it (the plant flattened it: 4 degrees of the real 20), and the foot's
+// contact point never slides. The pitch is measured on the ankle-to-ball line, so the yaw and
+// wobble of a captured foot stay held.
+constexpr double kMaxHeelRise = 50 * M_PI / 180;
+struct HeldAt {
+    glm::dvec3 ankle;
+    glm::dquat foot;
+};
+double pitch_down(const glm::dvec3& v) { return std::atan2(-v.y, std::hypot(v.x, v.z)); }
+HeldAt held_at(const Plant& p, const glm::dquat& motion_foot, const glm::dvec3& toe_offset, double t) {
+    if (t <= 0.5 * (p.from + p.to)) return {p.ankle, p.foot};
+    const double rise = std::min(kMaxHeelRise, pitch_down(motion_foot * toe_offset) - pitch_down(p.source * toe_offset));
+    if (!(rise > 0)) return {p.ankle, p.foot};
+    const glm::dvec3 ball = p.foot * toe_offset;  // from the ankle
+    const glm::dvec3 side = glm::cross(kUp, glm::dvec3(ball.x, 0, ball.z));
+    if (glm::length(side) < 1e-9) return {p.ankle, p.foot};
+    const glm::dquat r = glm::angleAxis(rise, glm::normalize(side));
+    return {p.ankle + ball - r * ball, glm::normalize(r * p.foot)};
+}
 
 // Where a foot must be at each frame: the ankle and the foot's world orientation.
 struct FootTarget {
@@ -66,12 +91,12 @@ double path_length(const std::vector<LegFrame>& leg, double dt, double a, double
 // touch-down and the next lift-off, after the last touch-down.
 std::vector<Plant> plants_of(const DancerFootplan& plan, Foot foot, double duration) {
     std::vector<Plant> out;
-    Plant p{0, duration, foot == Foot::Left ? plan.left : plan.right, {}, {}};
+    Plant p{0, duration, foot == Foot::Left ? plan.left : plan.right, {}, {}, {}};
     for (const Footstep& s : plan.steps) {
         if (s.foot != foot) continue;
         p.to = s.lift_off;
         out.push_back(p);
-        p = Plant{s.touch_down, duration, s.f1, {}, {}};
+        p = Plant{s.touch_down, duration, s.f1, {}, {}, {}};
     }
     out.push_back(p);
     return out;
@@ -82,6 +107,7 @@ std::vector<Plant> plants_of(const DancerFootplan& plan, Foot foot, double durat
 void hold_poses(std::vector<Plant>& plants, const std::vector<LegFrame>& leg, const glm::dvec3& toe_offset, double ground, double dt) {
     for (Plant& p : plants) {
         const glm::dquat mid = leg_at(leg, dt, 0.5 * (p.from + p.to)).foot;
+        p.source = mid;
         const double turn = wrap_angle(p.at.yaw - yaw_of(mid * toe_offset));
         p.foot = glm::normalize(glm::angleAxis(turn, kUp) * mid);
         const double toe_drop = std::min(0.0, (p.foot * toe_offset).y);
@@ -101,8 +127,9 @@ FootTarget foot_targets(const std::vector<LegFrame>& leg, const std::vector<Plan
         while (k + 1 < plants.size() && plants[k + 1].from <= t) ++k;
         const Plant& held = plants[k];
         if (t <= held.to || k + 1 >= plants.size()) {
-            out.ankle[size_t(f)] = held.ankle;
-            out.foot[size_t(f)] = held.foot;
+            const HeldAt h = held_at(held, leg[size_t(f)].foot, toe_offset, t);
+            out.ankle[size_t(f)] = h.ankle;
+            out.foot[size_t(f)] = h.foot;
             continue;
         }
         // In the air between plant k and k + 1.
@@ -117,8 +144,9 @@ FootTarget foot_targets(const std::vector<LegFrame>& leg, const std::vector<Plan
         const double travel = path_length(leg, dt, held.to, next.from);
         const double u = smoothstep(travel >= 1 ? path_length(leg, dt, held.to, t) / travel : (t - held.to) / (next.from - held.to));
         const LegAt lift = leg_at(leg, dt, held.to), touch = leg_at(leg, dt, next.from);
-        const glm::dvec3 e0 = held.ankle - lift.ankle, e1 = next.ankle - touch.ankle;
-        const glm::dquat r0 = glm::normalize(held.foot * glm::inverse(lift.foot)), r1 = glm::normalize(next.foot * glm::inverse(touch.foot));
+        const HeldAt from = held_at(held, lift.foot, toe_offset, held.to), to = held_at(next, touch.foot, toe_offset, next.from);
+        const glm::dvec3 e0 = from.ankle - lift.ankle, e1 = to.ankle - touch.ankle;
+        const glm::dquat r0 = glm::normalize(from.foot * glm::inverse(lift.foot)), r1 = glm::normalize(to.foot * glm::inverse(touch.foot));
         out.ankle[size_t(f)] = leg[size_t(f)].ankle + (1 - u) * e0 + u * e1;
         out.foot[size_t(f)] = glm::normalize(slerp_short(r0, r1, u) * leg[size_t(f)].foot);
     }
@@ -230,7 +258,7 @@ PlantReport plant_feet(Motion& m, const DancerFootplan& plan, const PlantOptions
             const int a = std::max(0, int(std::ceil(p.from / dt - 1e-9))), b = std::min(n - 1, int(std::floor(p.to / dt + 1e-9)));
             if (b < a) continue;
             double worst = 0;
-            for (int f = a; f <= b; ++f) worst = std::max(worst, glm::length(p.ankle - leg[s][size_t(f)].ankle));
+            for (int f = a; f <= b; ++f) worst = std::max(worst, glm::length(target[s].ankle[size_t(f)] - leg[s][size_t(f)].ankle));
             ++report.plants;
             correction_sum += worst;
             report.correction_max_cm = std::max(report.correction_max_cm, worst);

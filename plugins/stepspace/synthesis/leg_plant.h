@@ -4,12 +4,15 @@
 // the ankle exactly over its footprint, the foot's orientation the motion's own at mid-stance
 // turned to the footprint's heading, and so low that its lowest point (ankle or toe) rests on
 // the ground (a low percentile of the motion's foot heights, as footstep detection estimates
-// the floor). During a swing, the motion's own swing plus a correction that goes smoothly
+// the floor). From mid-stance to the lift-off the held foot keeps the motion's heel rise: it
+// pitches about its ball (the toe joint, which stays put) as far as the motion's ankle-to-ball
+// line pitches down beyond its mid-stance pitch, so the example's heel-toe roll survives the
+// plant. During a swing, the motion's own swing plus a correction that goes smoothly
 // (smoothstep) from the lift-off error (the held pose before minus the motion's foot at
 // lift-off) to the touch-down error (the held pose after minus the motion's foot at touch-
 // down): position offsets blend linearly, orientation offsets by slerp. So the path is
-// continuous, lands exactly on f1 at the touch-down time, and nothing slides or dips through
-// the floor while planted.
+// continuous, lands exactly on f1 at the touch-down time, and no contact point slides or dips
+// through the floor while planted.
 // A swing whose foot would stay lower than `min_clearance` above the ground (a step in place
 // whose example barely lifts the foot) gets a bump over the swing (27/4 u (1 - u)², u from 0
 // to 1), so the foot visibly leaves the floor and comes down onto it at rest, on the beat.
@@ -31,7 +34,7 @@ struct PlantReport {
     double max_drop = 0;     // cm: the most the root was lowered for reach
     // How far leg IK had to move each planted foot: per plant (a foot held still between a
     // touch-down and its next lift-off), the largest distance over its frames between the
-    // blended motion's ankle and the held one; the mean and the largest over all plants. A
+    // blended motion's ankle and the held one (rolled with the heel rise); the mean and the largest over all plants. A
     // placement of 0.000 cm says the IK hit its target, this says how far it had to pull.
     int plants = 0;
     double correction_mean_cm = 0, correction_max_cm = 0;

@@ -132,3 +132,47 @@ TEST_CASE("a foot lifted for clearance comes down onto the floor at rest, not sl
     // 0.6 cm (36 cm/s); the steep 1 - w^6 it replaced dropped 7 cm in that frame (420 cm/s).
     CHECK(worst <= 1.5);
 }
+
+TEST_CASE("a planted foot keeps the example's heel rise, rolling about its still ball") {
+    const FootplanResult fr = eight_bars();
+    const DancerFootplan& fp = fr.footplan.leader;
+    const Motion m = synthesize(fp, builtin_database());
+    const double dt = m.frame_time;
+    double toe_path_max = 0, ankle_path_max = 0, pitch_range_max = 0;
+    for (int s = 0; s < 2; ++s) {
+        const FootJoints j = find_foot_joints(m.skeleton, Foot(s));
+        double from = 0;
+        auto stance = [&](double a, double b) {
+            const int fa = int(std::ceil(a / dt - 1e-9)), fb = std::min(m.frames() - 1, int(std::floor(b / dt + 1e-9)));
+            double toe = 0, ankle = 0, lo = 1e300, hi = -1e300;
+            for (int f = fa; f <= fb; ++f) {
+                const WorldPose w = m.world_pose(f);
+                const glm::dvec3 d = w.positions[size_t(j.toe)] - w.positions[size_t(j.ankle)];
+                const double pitch = std::atan2(-d.y, std::hypot(d.x, d.z)) * 180 / M_PI;
+                lo = std::min(lo, pitch), hi = std::max(hi, pitch);
+                if (f == fb) continue;
+                const WorldPose v = m.world_pose(f + 1);
+                const glm::dvec3 dt_ = v.positions[size_t(j.toe)] - w.positions[size_t(j.toe)];
+                const glm::dvec3 da = v.positions[size_t(j.ankle)] - w.positions[size_t(j.ankle)];
+                toe += std::hypot(dt_.x, dt_.z), ankle += std::hypot(da.x, da.z);
+            }
+            toe_path_max = std::max(toe_path_max, toe), ankle_path_max = std::max(ankle_path_max, ankle);
+            if (fb > fa) pitch_range_max = std::max(pitch_range_max, hi - lo);
+        };
+        for (const Footstep& st : fp.steps) {
+            if (int(st.foot) != s) continue;
+            stance(from, st.lift_off);
+            from = st.touch_down;
+        }
+    }
+    MESSAGE("planted feet: pitch range up to " << pitch_range_max << " deg, ankle path up to " << ankle_path_max << " cm, ball path up to "
+                                               << toe_path_max << " cm");
+    // The built-in steps raise the heel before each lift-off (3.7 degrees and 0.34 cm of ankle
+    // travel within these short stances); held flat, neither would change while planted.
+    CHECK(pitch_range_max >= 2);
+    CHECK(ankle_path_max >= 0.2);
+    CHECK(toe_path_max <= 0.05);
+    // The slide is the contact point's: the rolling foot does not slide.
+    const DancerEvaluation e = evaluate_dancer(m, &fp, nullptr);
+    CHECK(e.slide_max_cm <= 0.05);
+}
