@@ -87,12 +87,8 @@ int duet_plugins(lua_State* L) {
     int i = 0;
     for (const auto& r : records) {
         lua_createtable(L, 0, 7);
-        lua::set_field(L, "id", r.id);
-        lua::set_field(L, "version", r.version);
-        lua::set_field(L, "file", r.file);
-        lua::set_field(L, "description", r.description);
-        lua::set_field(L, "module", r.lua_module);
-        lua::set_field(L, "status", to_string(r.status));
+        lua::set_fields(L, {{"id", r.id}, {"version", r.version}, {"file", r.file}, {"description", r.description},
+                            {"module", r.lua_module}, {"status", to_string(r.status)}});
         if (!r.error.empty()) lua::set_field(L, "error", r.error);
         lua_rawseti(L, -2, ++i);
     }

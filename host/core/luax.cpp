@@ -89,7 +89,7 @@ int tostring(lua_State* L) {
     return 1;
 }
 
-void define_metatable(lua_State* L, const char* name, const luaL_Reg* methods, lua_CFunction gc) {
+void define_metatable(lua_State* L, const char* name, const luaL_Reg* methods, const luaL_Reg* metamethods, lua_CFunction gc) {
     luaL_newmetatable(L, name);  // sets __name; returns the existing table if there is one
     lua_getfield(L, -1, "__index");
     if (!lua_istable(L, -1)) {
@@ -102,6 +102,7 @@ void define_metatable(lua_State* L, const char* name, const luaL_Reg* methods, l
     lua_pop(L, 1);
     lua_pushcfunction(L, gc);
     lua_setfield(L, -2, "__gc");
+    if (metamethods) luaL_setfuncs(L, metamethods, 0);
     if (lua_getfield(L, -1, "__tostring") == LUA_TNIL) {
         lua_pop(L, 1);
         lua_pushcfunction(L, tostring);
@@ -253,6 +254,33 @@ void set_field_bool(lua_State* L, const char* key, bool value) {
 
 void set_field_measured(lua_State* L, const char* key, double value) {
     if (std::isfinite(value)) set_field(L, key, value);
+}
+
+void Field::set(lua_State* L) const {
+    switch (kind_) {
+    case Integer: lua_pushinteger(L, integer_); break;
+    case Number: lua_pushnumber(L, number_); break;
+    case MeasuredNumber:
+        if (!std::isfinite(number_)) return;
+        lua_pushnumber(L, number_);
+        break;
+    case String: lua_pushlstring(L, string_.data(), string_.size()); break;
+    case Bool: lua_pushboolean(L, integer_ != 0); break;
+    }
+    lua_setfield(L, -2, key_);
+}
+
+void push_strings(lua_State* L, const std::vector<std::string>& strings) {
+    push_list(L, strings, [L](const std::string& s) { lua_pushlstring(L, s.data(), s.size()); });
+}
+
+void set_fields(lua_State* L, std::initializer_list<Field> fields) {
+    for (const Field& f : fields) f.set(L);
+}
+
+void push_fields(lua_State* L, std::initializer_list<Field> fields) {
+    lua_createtable(L, 0, int(fields.size()));
+    set_fields(L, fields);
 }
 
 void new_module(lua_State* L, const luaL_Reg* functions) {

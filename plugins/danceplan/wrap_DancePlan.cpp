@@ -14,24 +14,17 @@ namespace {
 
 const std::shared_ptr<DancePlan>& self(lua_State* L) { return lua::check_object<DancePlan>(L, 1); }
 
+// move_beat is 1-based, as in the file.
 void push_step(lua_State* L, const PlanStep& s) {
-    lua_createtable(L, 0, 8);
-    lua::set_field(L, "move", s.move);
-    lua::set_field(L, "move_beat", move_beat(s));  // 1-based, as the file
-    lua::set_field(L, "foot", s.foot);
-    lua::set_field(L, "x", s.x);
-    lua::set_field(L, "z", s.z);
-    lua::set_field(L, "rot", s.rot);
-    lua::set_field(L, "ik", ik_hand_name(s.ik.hand));
-    lua::set_field(L, "ik_target", s.ik.target);
+    lua::push_fields(L, {{"move", s.move}, {"move_beat", move_beat(s)}, {"foot", s.foot}, {"x", s.x}, {"z", s.z},
+                         {"rot", s.rot}, {"ik", ik_hand_name(s.ik.hand)}, {"ik_target", s.ik.target}});
 }
 
 // {beat, time, leader = {...} or nil, partner = {...} or nil, leader_and, partner_and = the
 // steps on the "and" after the beat, or nil}
 void push_beat(lua_State* L, const DancePlan& plan, const PlanBeat& b) {
     lua_createtable(L, 0, 6);
-    lua::set_field(L, "beat", dance_beat(b));
-    lua::set_field(L, "time", plan.time_of(b));
+    lua::set_fields(L, {{"beat", dance_beat(b)}, {"time", plan.time_of(b)}});
     const std::pair<const char*, const std::optional<PlanStep>*> steps[] = {
         {"leader", &b.leader}, {"partner", &b.partner}, {"leader_and", &b.leader_and}, {"partner_and", &b.partner_and}};
     for (const auto& [name, step] : steps) {
@@ -122,22 +115,15 @@ int w_DancePlan_summary(lua_State* L) {
     return lua::guard(L, [&] {
         PlanSummary s = summarize(*self(L));
         lua_createtable(L, 0, 10);
-        lua::set_field(L, "moves", s.moves);
-        lua::set_field(L, "beats", s.beats);
-        lua::set_field(L, "still_beats", s.still_beats);
-        lua::set_field(L, "song_beats", s.song_beats);
-        lua::set_field(L, "duration", s.duration);
+        lua::set_fields(L, {{"moves", s.moves}, {"beats", s.beats}, {"still_beats", s.still_beats},
+                            {"song_beats", s.song_beats}, {"duration", s.duration}});
         if (s.seed) lua::set_field(L, "seed", (long long)*s.seed);
         if (s.song) lua::set_field(L, "song", *s.song);
         push_uses(L, s.leader_moves);
         lua_setfield(L, -2, "leader_moves");
         push_uses(L, s.partner_moves);
         lua_setfield(L, -2, "partner_moves");
-        lua_createtable(L, int(s.warnings.size()), 0);
-        for (size_t i = 0; i < s.warnings.size(); ++i) {
-            lua_pushlstring(L, s.warnings[i].data(), s.warnings[i].size());
-            lua_rawseti(L, -2, lua_Integer(i + 1));
-        }
+        lua::push_strings(L, s.warnings);
         lua_setfield(L, -2, "warnings");
         return 1;
     });
@@ -174,17 +160,10 @@ const luaL_Reg kMethods[] = {
     {"beat", w_DancePlan_beat},       {"check", w_DancePlan_check},     {"summary", w_DancePlan_summary},
     {"regenerate_from", w_DancePlan_regenerate_from},           {nullptr, nullptr},
 };
+const luaL_Reg kMetamethods[] = {{"__tostring", w_DancePlan_tostring}, {"__len", w_DancePlan_len}, {nullptr, nullptr}};
 
 } // namespace
 
-void define_plan_class(lua_State* L) {
-    lua::define_class<DancePlan>(L, kMethods);
-    luaL_getmetatable(L, lua::class_name<DancePlan>);
-    lua_pushcfunction(L, w_DancePlan_tostring);
-    lua_setfield(L, -2, "__tostring");
-    lua_pushcfunction(L, w_DancePlan_len);
-    lua_setfield(L, -2, "__len");
-    lua_pop(L, 1);
-}
+void define_plan_class(lua_State* L) { lua::define_class<DancePlan>(L, kMethods, kMetamethods); }
 
 } // namespace duet::danceplan

@@ -8,24 +8,16 @@ namespace {
 
 const MoveSet& self(lua_State* L) { return *lua::check_object<MoveSet>(L, 1); }
 
-void push_names(lua_State* L, const std::vector<std::string>& names) {
-    lua_createtable(L, int(names.size()), 0);
-    for (size_t i = 0; i < names.size(); ++i) {
-        lua_pushlstring(L, names[i].data(), names[i].size());
-        lua_rawseti(L, -2, lua_Integer(i + 1));
-    }
-}
-
 int w_Moves_leader(lua_State* L) {
     return lua::guard(L, [&] {
-        push_names(L, self(L).leader_names());
+        lua::push_strings(L, self(L).leader_names());
         return 1;
     });
 }
 
 int w_Moves_partner(lua_State* L) {
     return lua::guard(L, [&] {
-        push_names(L, self(L).partner_names());
+        lua::push_strings(L, self(L).partner_names());
         return 1;
     });
 }
@@ -43,22 +35,13 @@ int w_Moves_move(lua_State* L) {
             lua::arg_error(L, 2, type + ": no such move" + did_you_mean(type, all));
         }
         lua_createtable(L, 0, 6);
-        lua::set_field(L, "type", m->type);
-        lua::set_field(L, "group", group_name(m->group));
-        lua::set_field(L, "size_x", m->size_x);
-        lua::set_field(L, "size_z", m->size_z);
-        lua::set_field(L, "beats", m->beats);
+        lua::set_fields(L, {{"type", m->type}, {"group", group_name(m->group)}, {"size_x", m->size_x},
+                            {"size_z", m->size_z}, {"beats", m->beats}});
         lua_createtable(L, m->beats, 0);
         for (int b = 1; b <= m->beats; ++b) {
             PlanStep s = resolve_step(*m, b);
-            lua_createtable(L, 0, 7);
-            lua::set_field(L, "beat", b);
-            lua::set_field(L, "foot", s.foot);
-            lua::set_field(L, "x", s.x);
-            lua::set_field(L, "z", s.z);
-            lua::set_field(L, "rot", s.rot);
-            lua::set_field(L, "ik", ik_hand_name(s.ik.hand));
-            lua::set_field(L, "ik_target", s.ik.target);
+            lua::push_fields(L, {{"beat", b}, {"foot", s.foot}, {"x", s.x}, {"z", s.z}, {"rot", s.rot},
+                                 {"ik", ik_hand_name(s.ik.hand)}, {"ik_target", s.ik.target}});
             lua_rawseti(L, -2, b);
         }
         lua_setfield(L, -2, "steps");
@@ -79,14 +62,10 @@ const luaL_Reg kMethods[] = {
     {"leader", w_Moves_leader}, {"partner", w_Moves_partner}, {"move", w_Moves_move}, {nullptr, nullptr},
 };
 
+const luaL_Reg kMetamethods[] = {{"__tostring", w_Moves_tostring}, {nullptr, nullptr}};
+
 } // namespace
 
-void define_moves_class(lua_State* L) {
-    lua::define_class<MoveSet>(L, kMethods);
-    luaL_getmetatable(L, lua::class_name<MoveSet>);
-    lua_pushcfunction(L, w_Moves_tostring);
-    lua_setfield(L, -2, "__tostring");
-    lua_pop(L, 1);
-}
+void define_moves_class(lua_State* L) { lua::define_class<MoveSet>(L, kMethods, kMetamethods); }
 
 } // namespace duet::danceplan

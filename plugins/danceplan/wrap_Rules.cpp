@@ -8,18 +8,10 @@ namespace {
 
 const Rules& self(lua_State* L) { return *lua::check_object<Rules>(L, 1); }
 
-void push_names(lua_State* L, const std::vector<std::string>& names) {
-    lua_createtable(L, int(names.size()), 0);
-    for (size_t i = 0; i < names.size(); ++i) {
-        lua_pushlstring(L, names[i].data(), names[i].size());
-        lua_rawseti(L, -2, lua_Integer(i + 1));
-    }
-}
-
 // rules:moves(): the move graph's move names, in file order.
 int w_Rules_moves(lua_State* L) {
     return lua::guard(L, [&] {
-        push_names(L, self(L).names());
+        lua::push_strings(L, self(L).names());
         return 1;
     });
 }
@@ -27,7 +19,7 @@ int w_Rules_moves(lua_State* L) {
 // rules:categories(): the category (time group) names, in file order.
 int w_Rules_categories(lua_State* L) {
     return lua::guard(L, [&] {
-        push_names(L, self(L).category_names());
+        lua::push_strings(L, self(L).category_names());
         return 1;
     });
 }
@@ -41,7 +33,7 @@ int names_of(lua_State* L, bool edges) {
         if (!m) lua::arg_error(L, 2, type + ": no such move" + did_you_mean(type, r.names()));
         std::vector<std::string> names;
         for (const NameRef& n : edges ? m->edges : m->matches) names.push_back(n.name);
-        push_names(L, names);
+        lua::push_strings(L, names);
         return 1;
     });
 }
@@ -86,14 +78,10 @@ const luaL_Reg kMethods[] = {
     {"matches", w_Rules_matches}, {"music", w_Rules_music}, {"path", w_Rules_path}, {nullptr, nullptr},
 };
 
+const luaL_Reg kMetamethods[] = {{"__tostring", w_Rules_tostring}, {nullptr, nullptr}};
+
 } // namespace
 
-void define_rules_class(lua_State* L) {
-    lua::define_class<Rules>(L, kMethods);
-    luaL_getmetatable(L, lua::class_name<Rules>);
-    lua_pushcfunction(L, w_Rules_tostring);
-    lua_setfield(L, -2, "__tostring");
-    lua_pop(L, 1);
-}
+void define_rules_class(lua_State* L) { lua::define_class<Rules>(L, kMethods, kMetamethods); }
 
 } // namespace duet::danceplan

@@ -154,12 +154,9 @@ int w_solve_arm(lua_State* L) {
         lua_createtable(L, 0, 10);
         set_vec(L, "elbow", a.elbow);
         set_vec(L, "wrist", a.wrist);
-        lua::set_field(L, "swivel", a.swivel);
-        lua::set_field(L, "flexion", a.flexion);
-        lua::set_field(L, "stretch", a.stretch);
-        lua::set_field_bool(L, "reached", a.reached);
-        lua::set_field_bool(L, "clamped", a.swivel_clamped);
-        lua::set_field_bool(L, "feasible", a.feasible);
+        lua::set_fields(L, {{"swivel", a.swivel}, {"flexion", a.flexion}, {"stretch", a.stretch},
+                            {"reached", lua::boolean(a.reached)}, {"clamped", lua::boolean(a.swivel_clamped)},
+                            {"feasible", lua::boolean(a.feasible)}});
         set_quat(L, "upper_rotation", glm::quat_cast(a.upper));
         set_quat(L, "forearm_rotation", glm::quat_cast(a.forearm));
         return 1;
@@ -228,24 +225,16 @@ int w_hands(lua_State* L) {
         o.push("leader");  // the very objects passed in, changed in place
         o.push("partner");
         lua_createtable(L, 0, 19);
-        lua::set_field(L, "frames", r.frames);
-        lua::set_field(L, "solved_arms", r.solved_arms);
-        lua::set_field(L, "short_of_target", r.short_of_target);
-        lua::set_field(L, "worst_joined_gap", r.worst_joined_gap);
-        lua::set_field(L, "held_frames", r.held_frames);
-        lua::set_field(L, "held_wrist_median", r.held_wrist_median);
-        lua::set_field(L, "held_pairs", r.held_pairs);
-        lua::set_field(L, "palms_facing", r.palms_facing);
-        lua::set_field(L, "contact_within_2cm", r.contact_within_2cm);
-        lua::set_field(L, "elbow_frames", r.elbow_frames);
-        lua::set_field(L, "elbow_backwards", r.elbow_backwards);
-        lua::set_field(L, "elbow_off_hinge", r.elbow_off_hinge);
-        lua::set_field(L, "elbow_straight", r.elbow_straight);
-        lua::set_field(L, "near_head_frames", r.near_head_frames);
-        lua::set_field(L, "near_other_trunk_frames", r.near_other_trunk_frames);
-        lua::set_field(L, "near_own_trunk_frames", r.near_own_trunk_frames);
-        lua::set_field(L, "turn_held_pairs", r.turn_held_pairs);
-        lua::set_field(L, "turn_over_head", r.turn_over_head);
+        lua::set_fields(L, {{"frames", r.frames}, {"solved_arms", r.solved_arms}, {"short_of_target", r.short_of_target},
+                            {"worst_joined_gap", r.worst_joined_gap}, {"held_frames", r.held_frames},
+                            {"held_wrist_median", r.held_wrist_median}, {"held_pairs", r.held_pairs},
+                            {"palms_facing", r.palms_facing}, {"contact_within_2cm", r.contact_within_2cm},
+                            {"elbow_frames", r.elbow_frames}, {"elbow_backwards", r.elbow_backwards},
+                            {"elbow_off_hinge", r.elbow_off_hinge}, {"elbow_straight", r.elbow_straight},
+                            {"near_head_frames", r.near_head_frames},
+                            {"near_other_trunk_frames", r.near_other_trunk_frames},
+                            {"near_own_trunk_frames", r.near_own_trunk_frames}, {"turn_held_pairs", r.turn_held_pairs},
+                            {"turn_over_head", r.turn_over_head}});
         return 3;
     });
 }
@@ -264,10 +253,7 @@ int w_popping(lua_State* L) {
             for (const auto& spans : d->hand)
                 for (double t : switch_times(spans)) switches.push_back(t);
         PopReport r = measure_popping(*m, switches, blend);
-        lua_createtable(L, 0, 3);
-        lua::set_field(L, "p99", r.p99);
-        lua::set_field(L, "worst_switch", r.worst_switch);
-        lua::set_field(L, "switches", r.switches);
+        lua::push_fields(L, {{"p99", r.p99}, {"worst_switch", r.worst_switch}, {"switches", r.switches}});
         return 1;
     });
 }

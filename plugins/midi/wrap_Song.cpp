@@ -27,95 +27,53 @@ const Song& self(lua_State* L) { return *lua::check_object<Song>(L, 1); }
 
 int w_Song_tempo_map(lua_State* L) {
     return guard(L, [&] {
-        const Song& s = self(L);
-        lua_createtable(L, int(s.tempo_map.size()), 0);
-        for (size_t i = 0; i < s.tempo_map.size(); ++i) {
-            const TempoChange& t = s.tempo_map[i];
-            lua_createtable(L, 0, 4);
-            lua::set_field(L, "tick", t.tick);
-            lua::set_field(L, "time", t.time);
-            lua::set_field(L, "bpm", t.bpm);
-            lua::set_field(L, "us_per_quarter", t.us_per_quarter);
-            lua_rawseti(L, -2, lua_Integer(i + 1));
-        }
+        lua::push_list(L, self(L).tempo_map, [L](const TempoChange& t) {
+            lua::push_fields(L, {{"tick", t.tick}, {"time", t.time}, {"bpm", t.bpm}, {"us_per_quarter", t.us_per_quarter}});
+        });
         return 1;
     });
 }
 
 int w_Song_meters(lua_State* L) {
     return guard(L, [&] {
-        const Song& s = self(L);
-        lua_createtable(L, int(s.meters.size()), 0);
-        for (size_t i = 0; i < s.meters.size(); ++i) {
-            const Meter& m = s.meters[i];
-            lua_createtable(L, 0, 4);
-            lua::set_field(L, "tick", m.tick);
-            lua::set_field(L, "time", m.time);
-            lua::set_field(L, "numerator", m.numerator);
-            lua::set_field(L, "denominator", m.denominator);
-            lua_rawseti(L, -2, lua_Integer(i + 1));
-        }
+        lua::push_list(L, self(L).meters, [L](const Meter& m) {
+            lua::push_fields(L, {{"tick", m.tick}, {"time", m.time}, {"numerator", m.numerator}, {"denominator", m.denominator}});
+        });
         return 1;
     });
 }
 
 int w_Song_beats(lua_State* L) {
     return guard(L, [&] {
-        const Song& s = self(L);
-        lua_createtable(L, int(s.beats.size()), 0);
-        for (size_t i = 0; i < s.beats.size(); ++i) {
-            const Beat& b = s.beats[i];
-            lua_createtable(L, 0, 4);
-            lua::set_field(L, "time", b.time);
-            lua::set_field(L, "tick", b.tick);
-            lua::set_field(L, "bar", b.bar);
-            lua::set_field(L, "beat", b.beat);
-            lua_rawseti(L, -2, lua_Integer(i + 1));
-        }
+        lua::push_list(L, self(L).beats, [L](const Beat& b) {
+            lua::push_fields(L, {{"time", b.time}, {"tick", b.tick}, {"bar", b.bar}, {"beat", b.beat}});
+        });
         return 1;
     });
 }
 
 int w_Song_bars(lua_State* L) {
     return guard(L, [&] {
-        const Song& s = self(L);
-        lua_createtable(L, int(s.bars.size()), 0);
-        for (size_t i = 0; i < s.bars.size(); ++i) {
-            const Bar& b = s.bars[i];
-            lua_createtable(L, 0, 3);
-            lua::set_field(L, "time", b.time);
-            lua::set_field(L, "number", b.number);
-            lua::set_field(L, "beats", b.beats);
-            lua_rawseti(L, -2, lua_Integer(i + 1));
-        }
+        lua::push_list(L, self(L).bars, [L](const Bar& b) {
+            lua::push_fields(L, {{"time", b.time}, {"number", b.number}, {"beats", b.beats}});
+        });
         return 1;
     });
 }
 
+// A section's beat counts from 1, as every beat in Lua.
 int w_Song_sections(lua_State* L) {
     return guard(L, [&] {
-        const Song& s = self(L);
-        lua_createtable(L, int(s.sections.size()), 0);
-        for (size_t i = 0; i < s.sections.size(); ++i) {
-            const Section& sec = s.sections[i];
-            lua_createtable(L, 0, 3);
-            lua::set_field(L, "name", sec.name);
-            lua::set_field(L, "time", sec.time);
-            lua::set_field(L, "beat", sec.beat + 1);
-            lua_rawseti(L, -2, lua_Integer(i + 1));
-        }
+        lua::push_list(L, self(L).sections, [L](const Section& sec) {
+            lua::push_fields(L, {{"name", sec.name}, {"time", sec.time}, {"beat", sec.beat + 1}});
+        });
         return 1;
     });
 }
 
 int w_Song_warnings(lua_State* L) {
     return guard(L, [&] {
-        const Song& s = self(L);
-        lua_createtable(L, int(s.warnings.size()), 0);
-        for (size_t i = 0; i < s.warnings.size(); ++i) {
-            lua_pushlstring(L, s.warnings[i].data(), s.warnings[i].size());
-            lua_rawseti(L, -2, lua_Integer(i + 1));
-        }
+        lua::push_strings(L, self(L).warnings);
         return 1;
     });
 }
@@ -175,6 +133,8 @@ const luaL_Reg kMethods[] = {
     {"time_at_beat", w_Song_time_at_beat}, {"beat_at", w_Song_beat_at}, {nullptr, nullptr},
 };
 
+const luaL_Reg kMetamethods[] = {{"__tostring", w_Song_tostring}, {nullptr, nullptr}};
+
 bool is_audio_path(const std::string& path) {
     const std::string ext = extension_of(path);
     return ext == "wav" || ext == "flac" || ext == "ogg" || ext == "mp3";
@@ -183,13 +143,11 @@ bool is_audio_path(const std::string& path) {
 } // namespace
 
 void define_song_class(lua_State* L) {
-    lua::define_class<Song>(L, kMethods);
+    lua::define_class<Song>(L, kMethods, kMetamethods);
     luaL_getmetatable(L, lua::class_name<Song>);
     lua_getfield(L, -1, "__index");
     lua_pushcclosure(L, w_Song_index, 1);
     lua_setfield(L, -2, "__index");
-    lua_pushcfunction(L, w_Song_tostring);
-    lua_setfield(L, -2, "__tostring");
     lua_pop(L, 1);
 }
 

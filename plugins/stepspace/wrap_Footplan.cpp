@@ -67,11 +67,8 @@ int w_Footplan_steps(lua_State* L) {
         for (size_t i = 0; i < fp.steps.size(); ++i) {
             const Footstep& s = fp.steps[i];
             lua_createtable(L, 0, 11);
-            lua::set_field(L, "foot", foot_name(s.foot));
-            lua::set_field(L, "beat", s.beat + 1);
-            lua::set_field(L, "move", s.move);
-            lua::set_field(L, "start", s.start), lua::set_field(L, "lift_off", s.lift_off);
-            lua::set_field(L, "touch_down", s.touch_down), lua::set_field(L, "end", s.end);
+            lua::set_fields(L, {{"foot", foot_name(s.foot)}, {"beat", s.beat + 1}, {"move", s.move}, {"start", s.start},
+                                {"lift_off", s.lift_off}, {"touch_down", s.touch_down}, {"end", s.end}});
             push_placement(L, "f0", s.f0), push_placement(L, "f1", s.f1), push_placement(L, "sup", s.sup);
             lua_rawseti(L, -2, lua_Integer(i + 1));
         }
@@ -102,18 +99,15 @@ int w_footplans(lua_State* L) {
         lua_createtable(L, int(r.drifts.size()), 0);
         for (size_t i = 0; i < r.drifts.size(); ++i) {
             const MoveDrift& d = r.drifts[i];
-            lua_createtable(L, 0, 7);
-            lua::set_field(L, "dancer", d.dancer), lua::set_field(L, "move", d.move);
-            lua::set_field(L, "first_beat", d.first_beat), lua::set_field(L, "last_beat", d.last_beat);
-            lua::set_field(L, "distance", d.distance), lua::set_field(L, "degrees", d.degrees);
-            lua::set_field_bool(L, "corrected", d.corrected);
+            lua::push_fields(L, {{"dancer", d.dancer}, {"move", d.move}, {"first_beat", d.first_beat},
+                                 {"last_beat", d.last_beat}, {"distance", d.distance}, {"degrees", d.degrees},
+                                 {"corrected", lua::boolean(d.corrected)}});
             lua_rawseti(L, -2, lua_Integer(i + 1));
         }
         lua_createtable(L, int(far.size()), 0);
         for (size_t i = 0; i < far.size(); ++i) {
-            lua_createtable(L, 0, 4);
-            lua::set_field(L, "move", far[i].move), lua::set_field(L, "distance", far[i].distance);
-            lua::set_field(L, "first_beat", far[i].first_beat), lua::set_field(L, "last_beat", far[i].last_beat);
+            lua::push_fields(L, {{"move", far[i].move}, {"distance", far[i].distance}, {"first_beat", far[i].first_beat},
+                                 {"last_beat", far[i].last_beat}});
             lua_rawseti(L, -2, lua_Integer(i + 1));
         }
         return 4;

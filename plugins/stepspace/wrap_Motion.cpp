@@ -90,13 +90,9 @@ int w_Motion_contacts(lua_State* L) {
         for (size_t i = 0; i < r.contacts.size(); ++i) {
             const Contact& c = r.contacts[i];
             lua_createtable(L, 0, 9);
-            lua::set_field(L, "foot", foot_name(c.foot));
-            lua::set_field(L, "first", c.first + 1);
-            lua::set_field(L, "last", c.last + 1);
-            lua::set_field(L, "start", c.first * m.frame_time);
-            lua::set_field(L, "stop", c.last * m.frame_time);
-            lua::set_field(L, "x", c.position.x), lua::set_field(L, "y", c.position.y), lua::set_field(L, "z", c.position.z);
-            lua::set_field(L, "yaw", c.yaw);
+            lua::set_fields(L, {{"foot", foot_name(c.foot)}, {"first", c.first + 1}, {"last", c.last + 1},
+                                {"start", c.first * m.frame_time}, {"stop", c.last * m.frame_time}, {"x", c.position.x},
+                                {"y", c.position.y}, {"z", c.position.z}, {"yaw", c.yaw}});
             lua_rawseti(L, -2, lua_Integer(i + 1));
         }
         return 1;

@@ -61,14 +61,11 @@ int w_StepDatabase_query(lua_State* L) {
             const Step& s = db.steps()[size_t(found[i].step)];
             const double dt = db.clips()[size_t(s.clip)].frame_time;
             lua_createtable(L, 0, 8);
-            lua::set_field(L, "step", found[i].step + 1);
-            lua::set_field(L, "distance", found[i].distance);
-            lua::set_field(L, "clip", db.clips()[size_t(s.clip)].path);
-            lua::set_field(L, "foot", foot_name(s.foot));
-            lua::set_field_bool(L, "mirrored", s.mirrored);
-            lua::set_field(L, "lift_off", s.lift_off * dt);
-            lua::set_field(L, "touch_down", s.touch_down * dt);
-            lua::set_field(L, "f1x", s.params.f1x), lua::set_field(L, "f1z", s.params.f1z), lua::set_field(L, "f1yaw", s.params.f1yaw);
+            lua::set_fields(L, {{"step", found[i].step + 1}, {"distance", found[i].distance},
+                                {"clip", db.clips()[size_t(s.clip)].path}, {"foot", foot_name(s.foot)},
+                                {"mirrored", lua::boolean(s.mirrored)}, {"lift_off", s.lift_off * dt},
+                                {"touch_down", s.touch_down * dt}, {"f1x", s.params.f1x}, {"f1z", s.params.f1z},
+                                {"f1yaw", s.params.f1yaw}});
             lua_rawseti(L, -2, lua_Integer(i + 1));
         }
         return 1;

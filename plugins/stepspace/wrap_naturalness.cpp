@@ -26,26 +26,24 @@ namespace {
 
 void push_figures(lua_State* L, const NaturalnessFigures& f) {
     lua_createtable(L, 0, 24);
-    lua::set_field_measured(L, "fid_k", f.fid_k);
-    lua::set_field_measured(L, "fid_g", f.fid_g);
-    lua::set_field_measured(L, "fid_i", f.fid_i);
-    lua::set_field_measured(L, "landing_vertical_cm_s", f.landing_vertical_cm_s);
-    lua::set_field_measured(L, "landing_horizontal_cm_s", f.landing_horizontal_cm_s);
-    lua::set_field(L, "touchdowns", f.touchdowns);
-    lua::set_field_measured(L, "hips_range_per_step_cm", f.hips_range_per_step_cm);
-    lua::set_field_measured(L, "foot_pitch_amp_deg", f.foot_pitch_amp_deg);
-    lua::set_field_measured(L, "trunk_tilt_forward_deg", f.trunk_tilt_forward_deg);
-    lua::set_field_measured(L, "trunk_tilt_side_deg", f.trunk_tilt_side_deg);
-    lua::set_field_measured(L, "elbow_locked_fraction", f.elbow_locked_fraction);
-    lua::set_field_measured(L, "wrist_speed_cm_s", f.wrist_speed_cm_s);
-    lua::set_field_measured(L, "copied_snippet_fraction", f.copied_snippet_fraction);
-    lua::set_field_measured(L, "snippet_distance_median_cm", f.snippet_distance_median_cm);
-    lua::set_field_measured(L, "mirror_rms_cm", f.mirror_rms_cm);
-    lua::set_field_measured(L, "hips_accel_p99_cm_s2", f.hips_accel_p99_cm_s2);
-    lua::set_field_measured(L, "accel_spike_fraction", f.accel_spike_fraction);
-    lua::set_field_measured(L, "hip_distance_std_cm", f.hip_distance_std_cm);
-    lua::set_field(L, "windows", f.windows);
-    lua::set_field(L, "frames", f.frames);
+    lua::set_fields(L, {{"fid_k", lua::measured(f.fid_k)}, {"fid_g", lua::measured(f.fid_g)},
+                        {"fid_i", lua::measured(f.fid_i)},
+                        {"landing_vertical_cm_s", lua::measured(f.landing_vertical_cm_s)},
+                        {"landing_horizontal_cm_s", lua::measured(f.landing_horizontal_cm_s)},
+                        {"touchdowns", f.touchdowns},
+                        {"hips_range_per_step_cm", lua::measured(f.hips_range_per_step_cm)},
+                        {"foot_pitch_amp_deg", lua::measured(f.foot_pitch_amp_deg)},
+                        {"trunk_tilt_forward_deg", lua::measured(f.trunk_tilt_forward_deg)},
+                        {"trunk_tilt_side_deg", lua::measured(f.trunk_tilt_side_deg)},
+                        {"elbow_locked_fraction", lua::measured(f.elbow_locked_fraction)},
+                        {"wrist_speed_cm_s", lua::measured(f.wrist_speed_cm_s)},
+                        {"copied_snippet_fraction", lua::measured(f.copied_snippet_fraction)},
+                        {"snippet_distance_median_cm", lua::measured(f.snippet_distance_median_cm)},
+                        {"mirror_rms_cm", lua::measured(f.mirror_rms_cm)},
+                        {"hips_accel_p99_cm_s2", lua::measured(f.hips_accel_p99_cm_s2)},
+                        {"accel_spike_fraction", lua::measured(f.accel_spike_fraction)},
+                        {"hip_distance_std_cm", lua::measured(f.hip_distance_std_cm)}, {"windows", f.windows},
+                        {"frames", f.frames}});
 }
 
 constexpr const char* kCoupleList = "a list of {leader = duet.Motion, partner = duet.Motion}";

@@ -31,27 +31,21 @@ namespace {
 
 void push_dancer(lua_State* L, const DancerEvaluation& e) {
     lua_createtable(L, 0, 20);
-    lua::set_field(L, "steps", e.steps);
-    lua::set_field_measured(L, "placement_mean_cm", e.placement_mean_cm);
-    lua::set_field_measured(L, "placement_max_cm", e.placement_max_cm);
-    lua::set_field_measured(L, "heading_error_mean_deg", e.heading_error_mean_deg);
-    lua::set_field_measured(L, "heading_error_max_deg", e.heading_error_max_deg);
-    lua::set_field(L, "touchdowns_found", e.touchdowns_found);
-    lua::set_field(L, "touchdowns_within_frame", e.touchdowns_within_frame);
-    lua::set_field_measured(L, "timing_mean_ms", e.timing_mean_ms);
-    lua::set_field_measured(L, "timing_max_ms", e.timing_max_ms);
-    lua::set_field(L, "stances", e.stances);
-    lua::set_field_measured(L, "slide_mean_cm", e.slide_mean_cm);
-    lua::set_field_measured(L, "slide_max_cm", e.slide_max_cm);
-    lua::set_field_measured(L, "contact_to_beat_mean_ms", e.contact_to_beat_mean_ms);
-    lua::set_field_measured(L, "contact_to_beat_median_ms", e.contact_to_beat_median_ms);
-    lua::set_field(L, "root_drift_cm", e.root_drift_cm);
-    lua::set_field(L, "root_wander_cm", e.root_wander_cm);
-    lua::set_field(L, "heading_drift_deg", e.heading_drift_deg);
-    lua::set_field_measured(L, "frame_ms", e.frame_time * 1000);
-    lua::set_field(L, "plants", e.plants);
-    lua::set_field_measured(L, "ik_correction_mean_cm", e.ik_correction_mean_cm);
-    lua::set_field_measured(L, "ik_correction_max_cm", e.ik_correction_max_cm);
+    lua::set_fields(L, {{"steps", e.steps}, {"placement_mean_cm", lua::measured(e.placement_mean_cm)},
+                        {"placement_max_cm", lua::measured(e.placement_max_cm)},
+                        {"heading_error_mean_deg", lua::measured(e.heading_error_mean_deg)},
+                        {"heading_error_max_deg", lua::measured(e.heading_error_max_deg)},
+                        {"touchdowns_found", e.touchdowns_found}, {"touchdowns_within_frame", e.touchdowns_within_frame},
+                        {"timing_mean_ms", lua::measured(e.timing_mean_ms)},
+                        {"timing_max_ms", lua::measured(e.timing_max_ms)}, {"stances", e.stances},
+                        {"slide_mean_cm", lua::measured(e.slide_mean_cm)},
+                        {"slide_max_cm", lua::measured(e.slide_max_cm)},
+                        {"contact_to_beat_mean_ms", lua::measured(e.contact_to_beat_mean_ms)},
+                        {"contact_to_beat_median_ms", lua::measured(e.contact_to_beat_median_ms)},
+                        {"root_drift_cm", e.root_drift_cm}, {"root_wander_cm", e.root_wander_cm},
+                        {"heading_drift_deg", e.heading_drift_deg}, {"frame_ms", lua::measured(e.frame_time * 1000)},
+                        {"plants", e.plants}, {"ik_correction_mean_cm", lua::measured(e.ik_correction_mean_cm)},
+                        {"ik_correction_max_cm", lua::measured(e.ik_correction_max_cm)}});
     lua_createtable(L, int(e.timing_ms.size()), 0);
     for (size_t i = 0; i < e.timing_ms.size(); ++i) {
         if (std::isfinite(e.timing_ms[i])) lua_pushnumber(L, e.timing_ms[i]);
@@ -104,13 +98,10 @@ int w_synthesize(lua_State* L) {
         auto motion = std::make_shared<Motion>(synthesize(*fp, *db, so, &report));
         lua::push_object(L, std::move(motion));
         lua_createtable(L, 0, 6);
-        lua::set_field(L, "role", report.role);
-        lua::set_field(L, "steps", int(report.chosen.size()));
-        lua::set_field(L, "max_miss", report.plant.max_miss);
-        lua::set_field(L, "max_drop", report.plant.max_drop);
-        lua::set_field(L, "plants", report.plant.plants);
-        lua::set_field(L, "ik_correction_mean_cm", report.plant.correction_mean_cm);
-        lua::set_field(L, "ik_correction_max_cm", report.plant.correction_max_cm);
+        lua::set_fields(L, {{"role", report.role}, {"steps", int(report.chosen.size())},
+                            {"max_miss", report.plant.max_miss}, {"max_drop", report.plant.max_drop},
+                            {"plants", report.plant.plants}, {"ik_correction_mean_cm", report.plant.correction_mean_cm},
+                            {"ik_correction_max_cm", report.plant.correction_max_cm}});
         double sum = 0;
         lua_createtable(L, int(report.chosen.size()), 0);
         for (size_t i = 0; i < report.chosen.size(); ++i) {
@@ -176,14 +167,12 @@ int w_evaluate(lua_State* L) {
             lua_setfield(L, -2, "partner");
             const CoupleEvaluation c = evaluate_couple(*leader, *partner);
             push_dancer(L, combine(el, ep));
-            lua::set_field(L, "frames", c.frames);
-            lua::set_field_measured(L, "trunk_min_cm", c.trunk_min_cm);
-            lua::set_field_measured(L, "legs_min_cm", c.legs_min_cm);
-            lua::set_field_measured(L, "hip_median_cm", c.hip_median_cm);
-            lua::set_field_measured(L, "hip_p5_cm", c.hip_p5_cm);
-            lua::set_field_measured(L, "hip_min_cm", c.hip_min_cm);
-            lua::set_field_measured(L, "hip_max_cm", c.hip_max_cm);
-            lua::set_field_measured(L, "facing_fraction", c.facing_fraction);
+            lua::set_fields(L, {{"frames", c.frames}, {"trunk_min_cm", lua::measured(c.trunk_min_cm)},
+                                {"legs_min_cm", lua::measured(c.legs_min_cm)},
+                                {"hip_median_cm", lua::measured(c.hip_median_cm)},
+                                {"hip_p5_cm", lua::measured(c.hip_p5_cm)}, {"hip_min_cm", lua::measured(c.hip_min_cm)},
+                                {"hip_max_cm", lua::measured(c.hip_max_cm)},
+                                {"facing_fraction", lua::measured(c.facing_fraction)}});
             lua_setfield(L, -2, "couple");
         }
         return 1;

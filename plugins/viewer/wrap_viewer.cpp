@@ -115,11 +115,8 @@ int w_render(lua_State* L) {
         if (!o.boolean("quiet", false)) r.progress = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
         RenderResult res = render(c, r);
         lua_createtable(L, 0, 6);
-        lua::set_field(L, "frames", res.frames);
-        lua::set_field(L, "seconds", res.seconds);
-        lua::set_field(L, "fps", res.render_fps);
-        lua::set_field(L, "audio", res.audio);
-        lua::set_field(L, "context", res.context);
+        lua::set_fields(L, {{"frames", res.frames}, {"seconds", res.seconds}, {"fps", res.render_fps},
+                            {"audio", res.audio}, {"context", res.context}});
         if (!r.video.empty()) lua::set_field(L, "video", r.video);
         return 1;
     });
@@ -178,11 +175,7 @@ int w_chart(lua_State* L) {
         check_output_path(path);
         std::vector<std::string> files = write_chart(*plan, c.prints, path, co);
         lua_pushinteger(L, lua_Integer(c.prints.steps.size()));
-        lua_createtable(L, int(files.size()), 0);
-        for (size_t i = 0; i < files.size(); ++i) {
-            lua_pushstring(L, files[i].c_str());
-            lua_rawseti(L, -2, lua_Integer(i + 1));
-        }
+        lua::push_strings(L, files);
         return 2;
     });
 }
@@ -221,15 +214,9 @@ int w_export(lua_State* L) {
         if (leader) dancers.push_back({"leader", leader.get(), palette.leader});
         if (partner) dancers.push_back({"partner", partner.get(), palette.partner});
         const GltfSummary s = save_glb(path, dancers);
-        lua_createtable(L, 0, 8);
-        lua::set_field(L, "path", path);
-        lua::set_field(L, "bytes", (long long)s.bytes);
-        lua::set_field(L, "skins", s.skins);
-        lua::set_field(L, "joints", s.joints);
-        lua::set_field(L, "frames", s.frames);
-        lua::set_field(L, "seconds", s.seconds);
-        lua::set_field(L, "vertices", s.vertices);
-        lua::set_field(L, "triangles", s.triangles);
+        lua::push_fields(L, {{"path", path}, {"bytes", (long long)s.bytes}, {"skins", s.skins}, {"joints", s.joints},
+                             {"frames", s.frames}, {"seconds", s.seconds}, {"vertices", s.vertices},
+                             {"triangles", s.triangles}});
         return 1;
     });
 }

@@ -74,9 +74,10 @@ constexpr const char* named() {
 }
 
 // Creates (or extends) the metatable `name` with these methods on __index, a __gc that
-// releases the shared_ptr<T>, and a __tostring "name: 0x...". Call once per binding file.
+// releases the shared_ptr<T>, the `metamethods` (__tostring, __len, ...; may be null) and, unless
+// they hold one, a __tostring "name: 0x...". Call once per binding file.
 template <class T>
-void define_class(lua_State* L, const char* name, const luaL_Reg* methods);
+void define_class(lua_State* L, const char* name, const luaL_Reg* methods, const luaL_Reg* metamethods = nullptr);
 
 template <class T>
 void push_object(lua_State* L, const char* name, std::shared_ptr<T> object);
@@ -92,7 +93,9 @@ std::shared_ptr<T> test_object(lua_State* L, int arg, const char* name);
 
 // The same four with the type's own class_name<T>.
 template <class T>
-void define_class(lua_State* L, const luaL_Reg* methods) { define_class<T>(L, named<T>(), methods); }
+void define_class(lua_State* L, const luaL_Reg* methods, const luaL_Reg* metamethods = nullptr) {
+    define_class<T>(L, named<T>(), methods, metamethods);
+}
 template <class T>
 void push_object(lua_State* L, std::shared_ptr<T> object) { push_object<T>(L, named<T>(), std::move(object)); }
 template <class T>
@@ -147,6 +150,62 @@ void set_field_bool(lua_State* L, const char* key, bool value);
 // Sets t[key] = value only when it is finite: a figure that could not be measured (NaN) is absent.
 void set_field_measured(lua_State* L, const char* key, double value);
 
+// ---- result tables ---------------------------------------------------------------------
+
+// A number that may not have been measured: set_fields leaves it out unless it is finite (as
+// set_field_measured does).
+struct Measured {
+    double value;
+};
+inline Measured measured(double value) { return {value}; }
+// A boolean field (a plain bool would be an integer, as with set_field).
+struct Boolean {
+    bool value;
+};
+inline Boolean boolean(bool value) { return {value}; }
+
+// One named field of a table a binding returns, pushed as set_field would push it: an integer,
+// a number, a string, boolean() or measured(). Another type (a pointer, an unsigned count) does
+// not compile: cast it.
+class Field {
+public:
+    Field(const char* key, int value) : key_(key), kind_(Integer), integer_(value) {}
+    Field(const char* key, long long value) : key_(key), kind_(Integer), integer_(value) {}
+    Field(const char* key, double value) : key_(key), kind_(Number), number_(value) {}
+    Field(const char* key, Measured value) : key_(key), kind_(MeasuredNumber), number_(value.value) {}
+    Field(const char* key, const std::string& value) : key_(key), kind_(String), string_(value) {}
+    Field(const char* key, const char* value) : key_(key), kind_(String), string_(value) {}
+    Field(const char* key, Boolean value) : key_(key), kind_(Bool), integer_(value.value) {}
+
+    // Sets t[key] on the table at the top of the stack.
+    void set(lua_State* L) const;
+
+private:
+    enum Kind { Integer, Number, MeasuredNumber, String, Bool };
+    const char* key_;
+    Kind kind_;
+    long long integer_ = 0;
+    double number_ = 0;
+    std::string_view string_;
+};
+
+// Pushes a list (a Lua sequence, from 1) of one value per item, each pushed by push_item(item).
+template <class T, class PushItem>
+void push_list(lua_State* L, const std::vector<T>& items, PushItem push_item) {
+    lua_createtable(L, int(items.size()), 0);
+    for (size_t i = 0; i < items.size(); ++i) {
+        push_item(items[i]);
+        lua_rawseti(L, -2, lua_Integer(i + 1));
+    }
+}
+// A list of the strings.
+void push_strings(lua_State* L, const std::vector<std::string>& strings);
+
+// Sets the fields, in order, on the table at the top of the stack.
+void set_fields(lua_State* L, std::initializer_list<Field> fields);
+// Pushes a new table holding the fields (sized for them).
+void push_fields(lua_State* L, std::initializer_list<Field> fields);
+
 // Registers `functions` as a new module table and pushes it (luaL_newlib with a guard
 // against a nil table).
 void new_module(lua_State* L, const luaL_Reg* functions);
@@ -161,13 +220,13 @@ int gc(lua_State* L) {
     return 0;
 }
 int tostring(lua_State* L);
-void define_metatable(lua_State* L, const char* name, const luaL_Reg* methods, lua_CFunction gc);
+void define_metatable(lua_State* L, const char* name, const luaL_Reg* methods, const luaL_Reg* metamethods, lua_CFunction gc);
 [[noreturn]] void object_error(lua_State* L, int arg, const char* name);
 } // namespace detail
 
 template <class T>
-void define_class(lua_State* L, const char* name, const luaL_Reg* methods) {
-    detail::define_metatable(L, name, methods, &detail::gc<T>);
+void define_class(lua_State* L, const char* name, const luaL_Reg* methods, const luaL_Reg* metamethods) {
+    detail::define_metatable(L, name, methods, metamethods, &detail::gc<T>);
 }
 
 template <class T>
@@ -176,7 +235,7 @@ void push_object(lua_State* L, const char* name, std::shared_ptr<T> object) {
     new (mem) std::shared_ptr<T>(std::move(object));
     if (luaL_getmetatable(L, name) != LUA_TTABLE) {
         lua_pop(L, 1);
-        detail::define_metatable(L, name, nullptr, &detail::gc<T>);
+        detail::define_metatable(L, name, nullptr, nullptr, &detail::gc<T>);
         luaL_getmetatable(L, name);
     }
     lua_setmetatable(L, -2);

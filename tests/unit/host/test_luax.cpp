@@ -1,7 +1,10 @@
 // The binding helpers: exceptions become Lua errors, argument and option messages.
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "duet/luax.h"
 
@@ -97,4 +100,52 @@ TEST_CASE("options: unknown names, wrong types and choices are named") {
     CHECK(s.run("takes_options{seed = 'x'}") == "test.generate: option 'seed': integer expected, got string x");
     CHECK(s.run("takes_options{mode = 'slow'}") == "test.generate: option 'mode': 'slow' is not one of: fast, exact");
     CHECK(s.run("takes_options(5)") == "test.generate: options table expected, got number");
+}
+
+TEST_CASE("set_fields pushes each field as set_field would: integers, numbers, strings, booleans, measured") {
+    State s;
+    const std::string name = "Mambo";
+    const bool held = true;
+    duet::lua::push_fields(s.L, {{"count", 3}, {"big", 5000000000LL}, {"ratio", 0.5}, {"whole", 2.0}, {"move", name},
+                                 {"foot", "left"}, {"flag", held}, {"joined", duet::lua::boolean(held)},
+                                 {"fid", duet::lua::measured(1.25)}, {"unmeasured", duet::lua::measured(NAN)},
+                                 {"infinite", duet::lua::measured(INFINITY)}});
+    lua_setglobal(s.L, "t");
+    CHECK(s.run("assert(math.type(t.count) == 'integer' and t.count == 3)") == "");
+    CHECK(s.run("assert(math.type(t.big) == 'integer' and t.big == 5000000000)") == "");
+    CHECK(s.run("assert(math.type(t.ratio) == 'float' and t.ratio == 0.5)") == "");
+    CHECK(s.run("assert(math.type(t.whole) == 'float')") == "");  // a double stays a float, as set_field(double)
+    CHECK(s.run("assert(t.move == 'Mambo' and t.foot == 'left')") == "");
+    CHECK(s.run("assert(t.flag == 1)") == "");  // a plain bool is an integer, as set_field(int)
+    CHECK(s.run("assert(t.joined == true)") == "");
+    CHECK(s.run("assert(t.fid == 1.25 and t.unmeasured == nil and t.infinite == nil)") == "");
+    CHECK(s.run("local n = 0; for _ in pairs(t) do n = n + 1 end; assert(n == 9)") == "");
+}
+
+TEST_CASE("push_list and push_strings make Lua sequences from 1") {
+    State s;
+    duet::lua::push_strings(s.L, {"a", "b", "c"});
+    lua_setglobal(s.L, "names");
+    CHECK(s.run("assert(#names == 3 and names[1] == 'a' and names[3] == 'c')") == "");
+    const std::vector<int> beats = {4, 8};
+    duet::lua::push_list(s.L, beats, [&](int b) { duet::lua::push_fields(s.L, {{"beat", b}}); });
+    lua_setglobal(s.L, "list");
+    CHECK(s.run("assert(#list == 2 and list[1].beat == 4 and list[2].beat == 8)") == "");
+    duet::lua::push_strings(s.L, {});
+    lua_setglobal(s.L, "empty");
+    CHECK(s.run("assert(type(empty) == 'table' and #empty == 0)") == "");
+}
+
+TEST_CASE("define_class takes metamethods, and a given __tostring wins over the default") {
+    State s;
+    static const luaL_Reg methods[] = {{"value", thing_value}, {nullptr, nullptr}};
+    static const luaL_Reg meta[] = {{"__tostring", [](lua_State* L) { return lua_pushliteral(L, "a thing"), 1; }},
+                                    {"__len", [](lua_State* L) { return lua_pushinteger(L, 42), 1; }},
+                                    {nullptr, nullptr}};
+    duet::lua::define_class<Thing>(s.L, "test.Other", methods, meta);
+    lua_register(s.L, "make_other", [](lua_State* L) {
+        duet::lua::push_object(L, "test.Other", std::make_shared<Thing>());
+        return 1;
+    });
+    CHECK(s.run("local t = make_other(); assert(tostring(t) == 'a thing' and #t == 42 and t.value)") == "");
 }
