@@ -205,6 +205,20 @@ void ik_target(std::string& out, const PlanStep& s) {
     if (s.ik.grip != Grip::Palm) attr(out, "IKGrip", grip_name(s.ik.grip));
 }
 
+// The start of a top-level step (<LeaderStep>, or <PartnerStep> on a beat without a leader step):
+// the beat, then the step with its MoveBeat after ParentMove, as the appendix's plan writes them.
+void top_step(std::string& out, const char* element, const PlanBeat& b, const PlanStep& s) {
+    out += '<';
+    out += element;
+    attr_int(out, "DanceBeat", dance_beat(b));
+    attr(out, "ParentMove", s.move);
+    attr_int(out, "MoveBeat", move_beat(s));
+    attr_int(out, "Foot", s.foot);
+    attr(out, "X", s.x);
+    attr(out, "Z", s.z);
+    attr(out, "Rot", s.rot);
+}
+
 void time(std::string& out, const PlanBeat& b) {
     if (b.time) attr(out, "Time", *b.time);
 }
@@ -238,14 +252,7 @@ std::string save_plan(const DancePlan& plan) {
     for (const PlanBeat& b : plan.beats) {
         if (b.leader) {
             const PlanStep& l = *b.leader;
-            out += "<LeaderStep";
-            attr_int(out, "DanceBeat", dance_beat(b));
-            attr(out, "ParentMove", l.move);
-            attr_int(out, "MoveBeat", move_beat(l));
-            attr_int(out, "Foot", l.foot);
-            attr(out, "X", l.x);
-            attr(out, "Z", l.z);
-            attr(out, "Rot", l.rot);
+            top_step(out, "LeaderStep", b, l);
             if (l.ik.hand != IKHand::None) attr_int(out, "IK", int(l.ik.hand));
             ik_target(out, l);
             time(out, b);
@@ -267,14 +274,7 @@ std::string save_plan(const DancePlan& plan) {
             out += "</LeaderStep>\n";
         } else if (b.partner) {
             const PlanStep& p = *b.partner;
-            out += "<PartnerStep";
-            attr_int(out, "DanceBeat", dance_beat(b));
-            attr(out, "ParentMove", p.move);
-            attr_int(out, "MoveBeat", move_beat(p));
-            attr_int(out, "Foot", p.foot);
-            attr(out, "X", p.x);
-            attr(out, "Z", p.z);
-            attr(out, "Rot", p.rot);
+            top_step(out, "PartnerStep", b, p);
             attr_int(out, "IK", int(p.ik.hand));
             ik_target(out, p);
             time(out, b);

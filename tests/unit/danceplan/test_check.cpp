@@ -8,14 +8,27 @@ using namespace duet;
 using namespace duet::danceplan;
 using namespace dptest;
 
+namespace {
+// media/salsa's rules and moves and a plan generated from them (seed 9) that checks clean.
+struct SalsaPlan {
+    Rules rules = rules_file(source_file("media/salsa/rules.xml"));
+    MoveSet moves = moves_file(source_file("media/salsa/moves.xml"));
+    DancePlan plan;
+    SalsaPlan() {
+        GenerateOptions o;
+        o.seed = 9;
+        plan = generate(steady_song(180, 200), rules, moves, o);
+        plan.source = "p.xml";
+        REQUIRE(check_plan(plan, rules, moves).empty());
+    }
+};
+} // namespace
+
 TEST_CASE("check finds edits that leave the rules") {
-    Rules r = rules_file(source_file("media/salsa/rules.xml"));
-    MoveSet m = moves_file(source_file("media/salsa/moves.xml"));
-    GenerateOptions o;
-    o.seed = 9;
-    DancePlan p = generate(steady_song(180, 200), r, m, o);
-    p.source = "p.xml";
-    REQUIRE(check_plan(p, r, m).empty());
+    SalsaPlan f;
+    Rules& r = f.rules;
+    const MoveSet& m = f.moves;
+    const DancePlan& p = f.plan;
 
     DancePlan a = p;
     a.beats[1].leader->x = 99;
@@ -44,13 +57,10 @@ TEST_CASE("check finds edits that leave the rules") {
 // The partner steps are compared with the moves file one field at a time (check.cpp, compare() and
 // partner()): each field changed alone is an error naming the partner, at that beat.
 TEST_CASE("check refuses a partner step whose X, Z, IK or MoveBeat leaves the moves file") {
-    Rules r = rules_file(source_file("media/salsa/rules.xml"));
-    MoveSet m = moves_file(source_file("media/salsa/moves.xml"));
-    GenerateOptions o;
-    o.seed = 9;
-    DancePlan p = generate(steady_song(180, 200), r, m, o);
-    p.source = "p.xml";
-    REQUIRE(check_plan(p, r, m).empty());
+    SalsaPlan f;
+    Rules& r = f.rules;
+    const MoveSet& m = f.moves;
+    const DancePlan& p = f.plan;
     REQUIRE(p.beats[2].partner);
 
     auto only_partner_error_at_beat_3 = [&](const DancePlan& bad, const std::string& what) {
@@ -79,13 +89,10 @@ TEST_CASE("check refuses a partner step whose X, Z, IK or MoveBeat leaves the mo
 
 // Active="False" takes a move out of generation; a plan that still dances it is refused.
 TEST_CASE("check refuses a leader move that the rules mark inactive") {
-    Rules r = rules_file(source_file("media/salsa/rules.xml"));
-    MoveSet m = moves_file(source_file("media/salsa/moves.xml"));
-    GenerateOptions o;
-    o.seed = 9;
-    DancePlan p = generate(steady_song(180, 200), r, m, o);
-    p.source = "p.xml";
-    REQUIRE(check_plan(p, r, m).empty());
+    SalsaPlan f;
+    Rules& r = f.rules;
+    const MoveSet& m = f.moves;
+    const DancePlan& p = f.plan;
     // The plan's second move (after the first one's 8 beats) made inactive.
     REQUIRE(p.beats.size() > 8);
     REQUIRE(p.beats[8].leader);
