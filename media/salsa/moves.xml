@@ -759,7 +759,7 @@
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 </Move>
-<!-- right turn: 1 R back, 2 L replace, 3 R forward turning a quarter right (prep); 5 L, and R, 6 L, and R: the spin on the spot a full turn clockwise, 7 L close -->
+<!-- right turn: 1 R back, 2 L replace, 3 R forward turning a quarter right (prep); 5 L, and R, 6 L, and R: the spin on the spot a full turn clockwise, 7 L close, her hand in his until the next move -->
 <Move Type="PartnerRightTurn_P" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
 <Override X="20" Z="20" />
@@ -791,11 +791,13 @@
 </Step>
 <Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
 <Override X="0" Z="20" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 </Move>
-<!-- hook turn: as the right turn, but on the and of 5 the right foot hooks close behind the left and she spins on both balls, 7 L close -->
+<!-- hook turn: as the right turn, but on the and of 5 the right foot hooks close behind the left and she spins on both balls, 7 L close, her hand in his until the next move -->
 <Move Type="HookTurn_P" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
 <Override X="20" Z="20" />
@@ -827,11 +829,13 @@
 </Step>
 <Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
 <Override X="0" Z="20" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 </Move>
-<!-- left turn: 1 R back, 2 L replace, 3 R forward turning a quarter left; 5 L, and R, 6 L, and R: a full turn counter-clockwise, 7 L close -->
+<!-- left turn: 1 R back, 2 L replace, 3 R forward turning a quarter left; 5 L, and R, 6 L, and R: a full turn counter-clockwise, 7 L close, her hand in his until the next move -->
 <Move Type="PartnerLeftTurn_P" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
 <Override X="20" Z="20" />
@@ -863,8 +867,10 @@
 </Step>
 <Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
 <Override X="0" Z="20" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 </Move>
 <!-- inside turn: 1 R, and L, 2 R, and L, 3 R: a full turn counter-clockwise on the spot; 5 L forward (its last 60 degrees), 6 R replace, 7 L close, hands free after the turn -->
