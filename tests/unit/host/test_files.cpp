@@ -3,7 +3,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <stdexcept>
 
 #include "duet/error.h"
 #include "duet/files.h"
@@ -36,16 +35,21 @@ TEST_CASE("an AtomicFile written piece by piece appears whole on commit, and not
         CHECK_THROWS_AS(file.write("late"), duet::Error);
     }
     CHECK(duet::read_file(path) == "new bytes");
+    // An abandoned write keeps the old file. Not on `path`: it was read, so it is an input now and
+    // AtomicFile refuses it at once (a refusal that must not pass for the abandonment).
+    const std::string other = dir + "/other.txt";
+    duet::write_file_atomic(other, "kept");
+    struct ProducerFailed {};
     try {
-        duet::AtomicFile file(path);
+        duet::AtomicFile file(other);
         file.write("half of it");
-        throw std::runtime_error("the producer failed");  // unwinding: no commit
-    } catch (const std::runtime_error&) {
+        throw ProducerFailed{};  // unwinding: no commit
+    } catch (const ProducerFailed&) {
     }
-    CHECK(duet::read_file(path) == "new bytes");
+    CHECK(duet::read_file(other) == "kept");
     int entries = 0;
     for (auto& e : fs::directory_iterator(dir)) (void)e, ++entries;
-    CHECK(entries == 1);  // no temporary left behind either way
+    CHECK(entries == 2);  // out.txt and other.txt: no temporary left behind either way
     CHECK_THROWS_WITH_AS(duet::AtomicFile(dir + "/missing/out.txt"), doctest::Contains("missing/out.txt: cannot write"),
                          duet::Error);
     fs::remove_all(dir);
