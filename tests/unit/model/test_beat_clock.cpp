@@ -108,3 +108,17 @@ TEST_CASE("feet, hands and the HUD use one clock: the same time for every beat w
     REQUIRE(c.prints.steps.size() == 72);
     for (const viewer::Footprint& p : c.prints.steps) CHECK(std::abs(p.time - expected_time(p.beat - 1)) < 1e-6);
 }
+
+TEST_CASE("the clock without a song: beat_at is time's inverse between beats, a written time included") {
+    DancePlan plan = hand_written_plan(8);
+    plan.beats_per_second = 2;  // a beat every 0.5 s ...
+    plan.beats[4].time = 2.2;   // ... but beat 5 (0-based 4) written 0.2 s late
+    const BeatClock clock(nullptr, &plan);
+    CHECK(clock.time(3.5) == doctest::Approx(1.85));  // halfway from 1.5 s to 2.2 s
+    CHECK(clock.beat_at(1.85) == doctest::Approx(3.5));
+    CHECK(clock.bpm_at(1.85) == doctest::Approx(60 / 0.7));
+    for (double beat : {0.25, 1.5, 3.5, 4.75, 6.0, 7.2}) {
+        CAPTURE(beat);
+        CHECK(clock.beat_at(clock.time(beat)) == doctest::Approx(beat));
+    }
+}
