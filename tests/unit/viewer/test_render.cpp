@@ -112,9 +112,10 @@ int pixels_differing(const Image& a, const Image& b, int threshold) {
 // which writes the file and then fails, so that an update run never passes; look at the new image,
 // rerun without the variable and commit it.
 // The bounds: on llvmpipe (Mesa, as in CI) the render matches its reference exactly (mean 0,
-// 0 pixels). Measured with scratch edits of plugins/viewer/scene.cpp (tests/mutation/mutations.txt):
-// arms 1 cm thinner (forearm radius 3.8 -> 2.8, upper arm 4.6 -> 3.4) give 0.073 and 87 pixels, no head 0.037 and 66, no shadows 0.044 and
-// 19; each fails both bounds or the mean one. The slack is for another driver's edge anti-aliasing.
+// 0 pixels). Measured with the breakages of tests/mutation/mutations.txt (the body mesh of
+// host/model/body_mesh.cpp, the shadows of plugins/viewer/scene.cpp): arms 1 cm thinner (forearm
+// radius 3.8 -> 2.8, upper arm 4.6 -> 3.4) give 0.069 and 81 pixels, no head 0.040 and 68, no
+// shadows 0.042 and 16; each fails both bounds. The slack is for another driver's edge anti-aliasing.
 TEST_CASE("a reference image matches within a tolerance") {
     require_context();
     Couple c = still_couple();
