@@ -25,11 +25,44 @@ for line in "${lines[@]}"; do
 done
 ((${#selected[@]})) || { echo "run.sh: no mutation selected (names: $(printf '%s\n' "${lines[@]}" | sed 's/ @@ .*//' | tr '\n' ' '))" >&2; exit 2; }
 
-# A fresh copy of the working tree (uncommitted changes included; build and output folders left
-# out). tar keeps the modification times, so the kept build only rebuilds what changed.
+# The working tree into the copy (uncommitted changes included; build and output folders left
+# out): only files whose bytes differ are written, so they get a new modification time and the
+# kept build rebuilds exactly those (keeping the source's times would miss a file edited after
+# the copy's last build); files gone from the tree go from the copy.
 echo "== copying $src to $copy"
 mkdir -p "$copy" "$build"
-(cd "$src" && tar -cf - --exclude=./build --exclude=./build-* --exclude=./out --exclude=./.git .) | (cd "$copy" && tar -xf -)
+python3 - "$src" "$copy" <<'PY'
+import os, shutil, sys
+src, copy = sys.argv[1], sys.argv[2]
+def skip(rel):
+    top = rel.split(os.sep)[0]
+    return top in (".git", "out", "build") or top.startswith("build-")
+def files_of(top):
+    for root, dirs, files in os.walk(top):
+        rel_root = os.path.relpath(root, top)
+        dirs[:] = [d for d in dirs if not skip(os.path.normpath(os.path.join(rel_root, d)))]
+        for f in files:
+            yield os.path.normpath(os.path.join(rel_root, f))
+seen = set()
+for rel in files_of(src):
+    seen.add(rel)
+    a, b = os.path.join(src, rel), os.path.join(copy, rel)
+    if os.path.islink(a) or not os.path.isfile(a):
+        continue
+    with open(a, "rb") as fa:
+        data = fa.read()
+    if os.path.isfile(b):
+        with open(b, "rb") as fb:
+            if fb.read() == data:
+                continue
+    os.makedirs(os.path.dirname(b), exist_ok=True)
+    with open(b, "wb") as fb:
+        fb.write(data)
+    shutil.copymode(a, b)
+for rel in list(files_of(copy)):
+    if rel not in seen:
+        os.remove(os.path.join(copy, rel))
+PY
 if [ ! -f "$build/CMakeCache.txt" ]; then
   echo "== configuring $build (the first run builds the targets from scratch: a while)"
   cmake -S "$copy" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo ${DUET_SHARED_DIR:+-DDUET_SHARED_DIR=$DUET_SHARED_DIR} > "$scratch/configure.log"
@@ -83,7 +116,15 @@ for line in "${selected[@]}"; do
     survivors=$((survivors + 1))
   else
     failed=$(grep -E '^[[:space:]]*[0-9]+ - ' "$scratch/ctest.log" | sed -E 's/^[[:space:]]*[0-9]+ - //; s/ \(.*//' | paste -sd, || true)
-    result="killed by ${failed:-the tests}"
+    # The doctest cases that failed, in order: the first named, the others counted.
+    cases=$(sed -n 's/^TEST CASE:  //p' "$scratch/ctest.log" | awk '!seen[$0]++')
+    ncases=$(printf '%s' "$cases" | grep -c . || true)
+    detail=""
+    if [ "$ncases" -gt 0 ]; then
+      detail=": \"$(printf '%s\n' "$cases" | head -1)\""
+      [ "$ncases" -gt 1 ] && detail+=" and $((ncases - 1)) more case(s)"
+    fi
+    result="killed by ${failed:-the tests}$detail"
   fi
   cp "$scratch/ctest.log" "$scratch/$name.ctest.log" 2> /dev/null || true
   cp "$scratch/original" "$copy/$file"  # restore (the next build recompiles it)
