@@ -117,7 +117,8 @@ for line in "${selected[@]}"; do
   else
     failed=$(grep -E '^[[:space:]]*[0-9]+ - ' "$scratch/ctest.log" | sed -E 's/^[[:space:]]*[0-9]+ - //; s/ \(.*//' | paste -sd, || true)
     # The doctest cases that failed, in order: the first named, the others counted.
-    cases=$(sed -n 's/^TEST CASE:  //p' "$scratch/ctest.log" | awk '!seen[$0]++')
+    # (doctest heads MESSAGE output of passing cases too: only a case with an ERROR line counts)
+    cases=$(awk '/^TEST CASE:  /{c=substr($0, 13)} /ERROR: / && c != "" && !seen[c]++ {print c}' "$scratch/ctest.log")
     ncases=$(printf '%s' "$cases" | grep -c . || true)
     detail=""
     if [ "$ncases" -gt 0 ]; then
