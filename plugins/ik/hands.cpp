@@ -3,6 +3,7 @@
 
 #include "arm.h"
 #include "swivel_limits.h"
+#include "turn_lift.h"
 
 #include "duet/beat_clock.h"
 #include "duet/error.h"
@@ -28,15 +29,19 @@ constexpr double kElbowInward = 0.5;            // sin of how far it may point i
 constexpr double kBackDepth = 10;              // cm from the chest joint to the back's surface
 constexpr double kClearance = 5;               // cm an arm keeps from a head or a trunk (the report's measure)
 constexpr double kHeadRadius = 10, kTrunkRadius = 12;  // cm: a head ball, a trunk capsule about hips -> neck
-constexpr double kTurnWindow = 0.5;            // s: the heading change that says "turning" is taken over this
 constexpr double kBlendFlipMargin = 45 * kDeg;  // within this of half a turn a blend leans to the animation
 constexpr double kMaxContactSpeed = 300;      // cm/s: how fast a joined pair's contact point may move (a brisk lead)
-constexpr double kTurnFrom = 60 * kDeg;         // heading change over the window where a turn starts to count
 constexpr double kLeanFrom = 0.93;             // share of both arms' reach beyond which the clavicles lean
 constexpr double kClavicleMax = 30 * kDeg;      // the most a clavicle turns toward the partner
 constexpr double kLetGoBand = 15;              // cm beyond its reach over which a hand on a body point lets go
 constexpr double kLetGoSpeed = 4;              // 1/s: how fast it lets go or takes hold again (a quarter second)
 constexpr double kFingerBias = 20;             // cm (joined_goals)
+constexpr double kFingerSpeed = 6;             // rad/s: the most a joined hand's goal turns its fingers (joined_goals)
+constexpr double kElbowClear = 19;             // cm from the other dancer's trunk axis a joined arm's elbow keeps (its 12 cm + 5 + 2)
+constexpr double kContactClear = 20;           // cm from either trunk's axis a joined pair's contact keeps
+constexpr double kLiftRamp = 0.35;             // s: how long held hands take to rise over a turner's head (turn_lift.h)
+constexpr double kLiftAbove = 15;              // cm: how far over the top of the turner's head the contact rises
+constexpr double kLiftToward = 8;              // cm: and how far toward the other dancer (the hand circles above her head)
 constexpr double kSwivelSpeed = 3.0;            // rad/s: the most the limits' share of the swivel changes (about 1.5 cm of elbow a frame at 60 fps)
 constexpr double kSwivelFollow = 12.0;          // rad/s: the most the whole swivel turns
 
@@ -216,6 +221,9 @@ struct Hand {
     glm::dvec3 contact{0.0};         // ... and where the pair's contact point was then
     int hold_frame = -10;            // the last frame this hand held a body point ...
     double hold = 1;                 // ... and how firmly (1 = held, 0 = let go: out of reach)
+    glm::dvec3 other_trunk[2] = {glm::dvec3(0.0), glm::dvec3(0.0)};  // the other dancer's hips and neck this frame
+    int finger_frame = -10;          // the last frame this hand was joined ...
+    glm::dvec3 finger_axis{0.0};     // ... and its goal's finger direction then
 };
 
 // A wanted hand orientation (world): the hand's axis, its palm normal, and where along the hand
@@ -254,6 +262,41 @@ SwivelConstraints torso_swivel_limits(const SwivelCircle& c, const Torso& t) {
     k.items[0] = {below, outside, false};
     k.count = 1;
     return k;
+}
+
+// The point of segment [a, b] nearest x.
+glm::dvec3 nearest_on_segment(const glm::dvec3& x, const glm::dvec3& a, const glm::dvec3& b) {
+    const glm::dvec3 d = b - a;
+    const double len2 = glm::dot(d, d);
+    return len2 > 1e-12 ? a + std::clamp(glm::dot(x - a, d) / len2, 0.0, 1.0) * d : a;
+}
+
+// A joined arm's elbow out of the other dancer's trunk (the axis t0 -> t1): the elbow
+// centre + R w may come toward the axis point nearest the circle's centre only so far that it
+// stays kElbowClear from it (the distance along that direction bounds the distance to the axis).
+void add_trunk_limit(SwivelConstraints& k, const SwivelCircle& c, const glm::dvec3& shoulder, const glm::dvec3& t0,
+                     const glm::dvec3& t1) {
+    const glm::dvec3 centre = c.center(shoulder), to = nearest_on_segment(centre, t0, t1) - centre;
+    const double dist = glm::length(to), radius = c.radius();
+    if (radius < 1e-6 || dist < 1e-6 || dist - radius >= kElbowClear) return;
+    const glm::dvec3 n = to / dist;
+    const Trig clear{-glm::dot(c.u, n), -glm::dot(c.v, n), (dist - kElbowClear) / radius};
+    k.items[k.count++] = {clear, clear, false};
+}
+
+// A joined pair's contact kept kContactClear from both trunks' axes ([dancer][hips, neck]), so
+// that neither arm reaches through a body: pushed straight out from the nearest axis point (up
+// from the neck over it, as when the hands come down from a turn under the arm).
+glm::dvec3 clear_of_trunks(glm::dvec3 c, const glm::dvec3 (&trunks)[2][2]) {
+    for (int d = 0; d < 2; ++d) {
+        const glm::dvec3 q = nearest_on_segment(c, trunks[d][0], trunks[d][1]);
+        const glm::dvec3 out = c - q;
+        const double len = glm::length(out);
+        if (len >= kContactClear) continue;
+        const glm::dvec3 away = unit_or(out, unit_or(horizontal(trunks[1 - d][0] - trunks[d][0]), {1, 0, 0}));
+        c += (kContactClear - len) * away;
+    }
+    return c;
 }
 
 const ArmLimits& elbow_limits() {
@@ -345,6 +388,7 @@ ArmIK solve_hand(Hand& h, const glm::dvec3& target, const HandGoal* goal, double
         // one, so the elbow does not jump between the range's two ends as the wanted one
         // crosses the far side.
         SwivelConstraints k = torso_swivel_limits(c, torso);
+        if (h.target.opposite) add_trunk_limit(k, c, s, h.other_trunk[0], h.other_trunk[1]);
         bool feasible = true;
         double wanted = psi;
         if (k.margin(psi) < 0) psi = previous;
@@ -446,6 +490,8 @@ bool lean_clavicle(Hand& h, WorldPose& pose, const glm::dvec3& toward, double sh
 // The two hand goals of a joined pair meeting at `contact` ([0] the leader's hand, [1] the
 // partner's), by grip. Palm and cup: fingers toward the other (level), his palm up, hers down.
 // Closed: fingers up, palms toward each other.
+// (Over a turner's head too: the bias outweighs the turner's shoulder circling its own axis, so
+// the fingers never turn round at once, though the turner's wrist turns as it spins.)
 void joined_goals(Grip grip, const glm::dvec3& contact, const glm::dvec3& s_leader, const glm::dvec3& s_partner, HandGoal goal[2]) {
     glm::dvec3 across = unit_or(horizontal(s_partner - s_leader), {1, 0, 0});
     if (grip == Grip::Closed) {
@@ -460,6 +506,19 @@ void joined_goals(Grip grip, const glm::dvec3& contact, const glm::dvec3& s_lead
     glm::dvec3 a_partner = unit_or(horizontal(contact - s_partner) - kFingerBias * across, -across);
     goal[0] = goal_of(a_leader, kUp, grip == Grip::Cup ? 0.8 : 0.5);
     goal[1] = goal_of(a_partner, -kUp, grip == Grip::Cup ? 0.7 : 0.5);
+}
+
+// A joined hand's fingers turn at most kFingerSpeed from the last frame's (about the palm's
+// normal): where the goal's direction turns round at once (the contact passing over a shoulder
+// nearer than the bias makes up for, as a turner's shoulder circles), the palm's offset from the
+// wrist turns over a few frames instead of jumping across the contact.
+void steady_fingers(const Hand& h, HandGoal& goal, double frame_time) {
+    if (h.finger_frame != h.frame - 1) return;
+    const glm::dvec3 from = unit_or(off_axis(h.finger_axis, goal.normal), goal.axis);
+    const double angle = std::atan2(glm::dot(glm::cross(from, goal.axis), goal.normal), glm::dot(from, goal.axis));
+    const double step = kFingerSpeed * frame_time;
+    if (std::abs(angle) <= step) return;
+    goal.axis = glm::normalize(glm::angleAxis(std::copysign(step, angle), goal.normal) * from);
 }
 
 // A hand's goal on a point of the other body: palm down onto a point above the chest, toward it
@@ -621,34 +680,6 @@ void refresh_arm(const Motion& m, int f, const ArmModel& a, WorldPose& w) {
     }
 }
 
-// How much a dancer is turning at each frame, in [0, 1]: its hips' heading change over the
-// kTurnWindow around the frame, from kTurnFrom (0) to twice that (1), smoothly.
-std::vector<double> turn_weights(const Motion& m) {
-    const int n = m.frames();
-    std::vector<double> heading(size_t(std::max(n, 0)));
-    double unwrapped = 0, last = 0;
-    // One axis of the hips for the whole motion: the more level one in the first frame.
-    glm::dvec3 axis(1, 0, 0);
-    if (n > 0) {
-        glm::dvec3 x = m.rotation(0, 0) * glm::dvec3(1, 0, 0), z = m.rotation(0, 0) * glm::dvec3(0, 0, 1);
-        if (std::hypot(z.x, z.z) > std::hypot(x.x, x.z)) axis = {0, 0, 1};
-    }
-    for (int f = 0; f < n; ++f) {
-        glm::dvec3 d = m.rotation(f, 0) * axis;
-        double yaw = std::atan2(-d.z, d.x);
-        unwrapped = f == 0 ? yaw : unwrapped + wrap_pi(yaw - last);
-        last = yaw;
-        heading[size_t(f)] = unwrapped;
-    }
-    std::vector<double> w(heading.size(), 0.0);
-    const int k = std::max(1, int(std::lround(kTurnWindow / 2 / m.frame_time)));
-    for (int f = 0; f < n; ++f) {
-        double change = std::abs(heading[size_t(std::min(n - 1, f + k))] - heading[size_t(std::max(0, f - k))]);
-        w[size_t(f)] = smoothstep((change - kTurnFrom) / kTurnFrom);
-    }
-    return w;
-}
-
 // What an arm must keep clear of: a dancer's head (a ball) and trunk (a capsule hips -> neck).
 struct Body {
     int head = -1, neck = -1, hips = 0;
@@ -664,6 +695,26 @@ Body body_of(const Skeleton& s) {
     if (b.neck < 0) b.neck = b.hips;
     if (b.head >= 0 && s.joints[size_t(b.head)].has_end_site) b.head_centre = 0.5 * s.joints[size_t(b.head)].end_site;
     return b;
+}
+
+// The centre of a dancer's head (its joint when the skeleton has no end site there).
+glm::dvec3 head_point(const Body& b, const WorldPose& w) {
+    return w.positions[size_t(b.head)] + w.orientations[size_t(b.head)] * b.head_centre;
+}
+
+// Where a joined pair's contact rises to over a turning dancer: above its head's top (a
+// kHeadRadius ball) by kLiftAbove, kLiftToward toward the other dancer's neck.
+glm::dvec3 over_head(const Body& turner, const WorldPose& tp, const Body& other, const WorldPose& op) {
+    const glm::dvec3 c = head_point(turner, tp);
+    const glm::dvec3 toward = unit_or(horizontal(op.positions[size_t(other.neck)] - c), glm::dvec3(0.0));
+    return c + glm::dvec3(0, kHeadRadius + kLiftAbove, 0) + kLiftToward * toward;
+}
+
+// A hand's weight as one end of a joined pair (palm or cup, toward the other's facing hand) at t.
+double joined_weight(const std::vector<HandSpan>& spans, double t, double blend) {
+    const HandSpan* s = span_at(spans, t, blend);
+    if (!s || s->grip == Grip::Closed || !(s->target.empty() || s->target == "Opposite")) return 0;
+    return ik_weight(spans, t, blend);
 }
 
 // The closest distance between segments [p0, p1] and [q0, q1].
@@ -702,7 +753,7 @@ void measure_clearance(const Hand (&hands)[4], const Body (&bodies)[2], const Wo
         const Body& ob = bodies[1 - i / 2];
         const WorldPose& o = pose[1 - i / 2];
         const double arm = h.model.upper_length + h.model.lower_length;
-        glm::dvec3 c = ob.head >= 0 ? o.positions[ob.head] + o.orientations[ob.head] * ob.head_centre : s;
+        glm::dvec3 c = ob.head >= 0 ? head_point(ob, o) : s;
         if (ob.head >= 0 && glm::length(c - s) < arm + kHeadRadius + kClearance) {  // else out of the arm's reach
             double d = std::min(segment_distance(s, e, c, c), segment_distance(e, w, c, c)) - kHeadRadius;
             head |= d < kClearance;
@@ -863,6 +914,18 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
         for (int j : {bodies[d].head, bodies[d].neck, bodies[d].hips}) use[d].add(motions[d]->skeleton, j);
     }
     std::vector<double> turning[2] = {turn_weights(leader), turn_weights(partner)};
+    // Turns under the arm: each pair's lift toward each dancer's head, per frame ([pair][dancer];
+    // pair 0 = leader left + partner right, 1 = leader right + partner left).
+    std::vector<double> lift[2][2];
+    for (int k = 0; o.turns && k < 2; ++k) {
+        std::vector<double> weight(size_t(report.frames));
+        for (int f = 0; f < report.frames; ++f) {
+            double t = f * leader.frame_time;
+            weight[size_t(f)] = std::max(joined_weight(*hands[k].spans, t, o.blend), joined_weight(*hands[3 - k].spans, t, o.blend));
+        }
+        for (int d = 0; d < 2; ++d)
+            if (bodies[d].head >= 0) lift[k][d] = turn_lift(turning[d], weight, leader.frame_time, kLiftRamp);
+    }
     for (int f = 0; f < report.frames; ++f) {
         double t = f * leader.frame_time;
         world_pose_into(leader, f, use[0], pose[0]);  // both forward passes first
@@ -871,6 +934,11 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
         for (int i = 0; i < 4; ++i) {
             Hand& h = hands[i];
             h.pose = &pose[i / 2];
+            if (h.has_model) {
+                const Body& ob = bodies[1 - i / 2];
+                h.other_trunk[0] = pose[1 - i / 2].positions[size_t(ob.hips)];
+                h.other_trunk[1] = pose[1 - i / 2].positions[size_t(ob.neck)];
+            }
             h.frame = f;
             if (h.has_model && h.elbow_frame != f - 1) {  // not solved last frame: as animated
                 const auto& q = h.pose->positions;
@@ -933,6 +1001,22 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
             Grip grip = h.target.grip;
             glm::dvec3 contact = 0.5 * (mine + theirs);
             if (grip == Grip::Closed) contact = closed_contact(hl, hp);
+            // A dancer turning under the arm: the contact rises over its head (turn_lift.h).
+            double turner_lift[2] = {0, 0};
+            if (grip != Grip::Closed) {
+                const int k = int(&hl - hands);
+                glm::dvec3 over(0.0);
+                for (int d = 0; d < 2; ++d)
+                    if (!lift[k][d].empty() && lift[k][d][size_t(f)] > 0) {
+                        turner_lift[d] = lift[k][d][size_t(f)];
+                        over += turner_lift[d] * over_head(bodies[d], pose[d], bodies[1 - d], pose[1 - d]);
+                    }
+                const double most = std::max(turner_lift[0], turner_lift[1]);
+                if (most > 0) contact = lifted_contact(contact, over / (turner_lift[0] + turner_lift[1]), most);
+            }
+            // Neither arm reaches through a body (the contact out of both trunks).
+            const glm::dvec3 trunks[2][2] = {{hp.other_trunk[0], hp.other_trunk[1]}, {hl.other_trunk[0], hl.other_trunk[1]}};
+            if (grip != Grip::Closed) contact = clear_of_trunks(contact, trunks);
             // Joined hands move with the dancers, not with a wrist the example swings round in a
             // turn or a pass: the contact point moves at most kMaxContactSpeed from its last frame.
             if (hl.contact_frame == f - 1) {
@@ -956,11 +1040,14 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
                     leaned[1] = lean_clavicle(hp, pose[1], contact, need / 2, &clavicle[1]);
                 }
                 joined_goals(grip, contact, shoulder_of(hl), shoulder_of(hp), goal);
+                steady_fingers(hl, goal[0], leader.frame_time), steady_fingers(hp, goal[1], leader.frame_time);
                 if (o.contact) off[0] = goal[0].palm_offset(hl.model.hand), off[1] = goal[1].palm_offset(hp.model.hand);
                 double inner_l = o.limits ? folded_reach(hl) : 0, inner_p = o.limits ? folded_reach(hp) : 0;
                 contact = reachable_point(contact, {shoulder_of(hl) + off[0], inner_l, comfortable_reach(hl)},
                                           {shoulder_of(hp) + off[1], inner_p, comfortable_reach(hp)});
             }
+            hl.finger_axis = goal[0].axis, hp.finger_axis = goal[1].axis;
+            hl.finger_frame = hp.finger_frame = f;
             const HandGoal* gl = o.contact ? &goal[0] : nullptr;
             const HandGoal* gp = o.contact ? &goal[1] : nullptr;
             ArmIK il = solve_hand(hl, contact - off[0], gl, w, o), ip = solve_hand(hp, contact - off[1], gp, w, o);
@@ -1010,7 +1097,7 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
             const Body& tb = bodies[turner];
             if (hp.grip != Grip::Closed && turning[turner][size_t(f)] >= 1 && tb.head >= 0) {
                 const WorldPose& tp = pose[turner];
-                double top = (tp.positions[tb.head] + tp.orientations[tb.head] * tb.head_centre).y + kHeadRadius;
+                double top = head_point(tb, tp).y + kHeadRadius;
                 ++report.turn_held_pairs;
                 report.turn_over_head += 0.5 * (palm_l.y + palm_p.y) > top;
             }
@@ -1043,7 +1130,7 @@ PopReport measure_popping(const Motion& m, const std::vector<double>& switches, 
         for (int j : joints) {
             double step = glm::length(cur.positions[j] - prev.positions[j]);
             motion.push_back(step);
-            if (at_switch) r.worst_switch = std::max(r.worst_switch, step);
+            if (at_switch && step > r.worst_switch) r.worst_switch = step, r.worst_time = t;
         }
         prev = std::move(cur);
     }

@@ -78,6 +78,7 @@ struct HandsOptions {
     bool limits = true;            // elbow hinge and flexion, swivel range (false: the thesis' free arm)
     bool contact = true;           // palm contact and hand orientation (false: wrist on wrist, as the thesis)
     bool lean = true;              // the clavicles lean toward a partner nearly out of reach (reach with the body)
+    bool turns = true;             // held hands rise over a turning dancer's head (turns under the arm)
 };
 
 // A hand of a skeleton as the contact model sees it.
@@ -127,6 +128,7 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
 struct PopReport {
     double p99 = 0;          // 99th percentile of per-frame joint motion over the clip (cm)
     double worst_switch = 0; // largest per-frame motion within a window around any switch (cm)
+    double worst_time = 0;   // when it is (s: the middle of that frame step)
     int switches = 0;
 };
 // `switches` in seconds; a frame counts as "at a switch" when within half the window (plus one

@@ -264,9 +264,10 @@ int w_popping(lua_State* L) {
             for (const auto& spans : d->hand)
                 for (double t : switch_times(spans)) switches.push_back(t);
         PopReport r = measure_popping(*m, switches, blend);
-        lua_createtable(L, 0, 3);
+        lua_createtable(L, 0, 4);
         lua::set_field(L, "p99", r.p99);
         lua::set_field(L, "worst_switch", r.worst_switch);
+        lua::set_field(L, "worst_time", r.worst_time);
         lua::set_field(L, "switches", r.switches);
         return 1;
     });

@@ -45,13 +45,24 @@ Skeleton upper_body() {
     return s;
 }
 
+// upper_body with a neck and a head (its centre 71 cm over the hips, a 10 cm ball round it).
+Skeleton with_head() {
+    Skeleton s = upper_body();
+    s.joints.push_back(joint("Neck", 1, {0, 25, 0}));
+    Joint head = joint("Head", int(s.joints.size()) - 1, {0, 6, 0});
+    head.has_end_site = true;
+    head.end_site = {0, 20, 0};
+    s.joints.push_back(head);
+    return s;
+}
+
 glm::dquat about_z(double a) { return glm::angleAxis(a, glm::dvec3(0, 0, 1)); }
 
 // Arms swinging forward and back; the partner stands 70 cm away facing the leader, half a
 // cycle out of phase so that the hands are apart when IK switches.
-Motion dancer(bool partner, int frames) {
+Motion dancer(bool partner, int frames, const Skeleton& skeleton = upper_body()) {
     Motion m;
-    m.skeleton = upper_body();
+    m.skeleton = skeleton;
     m.frame_time = 1.0 / 60;
     m.resize(frames);
     for (int f = 0; f < frames; ++f) {
@@ -505,4 +516,61 @@ TEST_CASE("hands: arms near the other dancer's head or trunk are counted") {
     HandsReport close = join_hands(l, p, none, HandsOptions{});
     CHECK(close.near_other_trunk_frames > 60);
     CHECK(close.near_other_trunk_frames <= 120);
+}
+
+namespace {
+
+// A couple 45 cm apart, the partner spinning a full turn (clockwise from above) over
+// [spin, spin + 1] s, her right hand in his left (cup) over [1, end] s.
+struct TurnCase {
+    Motion leader, partner;
+    PlanKeys keys;
+};
+TurnCase turn_case(double spin, double end) {
+    TurnCase c{dancer(false, 360, with_head()), dancer(true, 360, with_head()), {}};
+    for (int f = 0; f < 360; ++f) {
+        double u = std::clamp((f / 60.0 - spin) / 1.0, 0.0, 1.0);
+        c.partner.root_positions[f].x = 45;
+        c.partner.rotation(f, 0) = glm::angleAxis(std::numbers::pi - 2 * std::numbers::pi * smoothstep(u), glm::dvec3(0, 1, 0));
+    }
+    add_span(c.keys.partner.hand[1], 1.0, end, "Opposite", Grip::Cup);
+    return c;
+}
+
+} // namespace
+
+TEST_CASE("hands: turning under the arm, the held hands go over the turner's head, clear of it") {
+    for (bool turns : {true, false}) {
+        TurnCase c = turn_case(2.0, 4.5);
+        HandsOptions o;
+        o.turns = turns;
+        HandsReport r = join_hands(c.leader, c.partner, c.keys, o);
+        MESSAGE("turns " << turns << ": " << r.turn_over_head << " of " << r.turn_held_pairs << " held pairs over her head");
+        REQUIRE(r.turn_held_pairs > 30);
+        if (!turns) {
+            CHECK(r.turn_over_head == 0);  // as animated: the hands stay between them
+            continue;
+        }
+        CHECK(r.turn_over_head >= 0.95 * r.turn_held_pairs);
+        CHECK(r.near_head_frames == 0);
+        CHECK(r.short_of_target == 0);
+        CHECK(r.contact_within_2cm == 1.0);
+        // The contact follows her round: mid-turn the joined palms are over her head, within
+        // 15 cm of its axis, whichever way she faces.
+        for (int f = 140; f <= 160; f += 5) {
+            WorldPose a = c.leader.world_pose(f), b = c.partner.world_pose(f);
+            glm::dvec3 palm = palm_point(c.leader, a, 4, 0.8), head = b.positions[b.positions.size() - 1];
+            CHECK(std::hypot(palm.x - head.x, palm.z - head.z) < 15);
+            CHECK(palm.y > head.y + 20);
+        }
+    }
+}
+
+TEST_CASE("hands: a hold that ends mid-turn brings the hands down first: no popping at the let-go") {
+    TurnCase c = turn_case(2.5, 3.3);
+    HandsReport r = join_hands(c.leader, c.partner, c.keys, HandsOptions{});
+    CHECK(r.turn_over_head > 0);
+    PopReport pop = measure_popping(c.partner, all_switches(c.keys), 0.2);
+    MESSAGE("worst jump at a switch " << pop.worst_switch << " cm at " << pop.worst_time << " s, p99 " << pop.p99 << " cm");
+    CHECK(pop.worst_switch <= 2 * pop.p99);
 }
