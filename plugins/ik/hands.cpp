@@ -343,10 +343,14 @@ void hand_rotation(const ArmModel& m, const HandGoal& goal, const glm::dquat& sh
     double len = glm::length(twist);
     twist = len > 1e-9 ? twist / len : glm::dquat(1, 0, 0, 0);
     // At most a quarter turn in the forearm (the rest is the hand's): a half-turned elbow
-    // would be slerped either way round by the blend, swinging the forearm.
+    // would be slerped either way round by the blend, swinging the forearm. Beyond a quarter
+    // turn the forearm's share falls back to none at half a turn, where the twist's direction
+    // changes sides: a share held at a quarter turn would jump from one side to the other there,
+    // and part-way into a hold the blend would swing the forearm with it.
     if (twist.w < 0) twist = -twist;
     double angle = 2 * std::acos(std::clamp(twist.w, -1.0, 1.0));
-    if (angle > kPi / 2) twist = glm::angleAxis(kPi / 2, m.fore_axis * (glm::dot(glm::dvec3(twist.x, twist.y, twist.z), m.fore_axis) < 0 ? -1.0 : 1.0));
+    if (angle > kPi / 2)
+        twist = glm::angleAxis(kPi - angle, m.fore_axis * (glm::dot(glm::dvec3(twist.x, twist.y, twist.z), m.fore_axis) < 0 ? -1.0 : 1.0));
     r.elbow = glm::normalize(r.elbow * twist);
     r.hand = glm::normalize(glm::inverse(twist) * local);
     r.has_hand = true;
@@ -526,8 +530,13 @@ void steady_fingers(const Hand& h, HandGoal& goal, double frame_time) {
 HandGoal point_goal(const Hand& h, const glm::dvec3& point, const glm::dvec3* back_normal) {
     glm::dvec3 s = shoulder_of(h), reach_dir = unit_or(horizontal(point - s), {1, 0, 0});
     if (back_normal) return goal_of(point - s, *back_normal, 0.5);
-    if (point.y >= s.y - 15) return goal_of(reach_dir, -kUp, 0.5);
-    return goal_of(-kUp, reach_dir, 0.5);
+    // Between the two (within 10 cm of 15 cm below the shoulder) the hand turns smoothly: half a
+    // turn about the bisector of fingers-forward and fingers-down swaps the two goals (a switch
+    // at once moved the palm's offset, and the wrist with it, by 10 cm in a frame: her hand
+    // sliding down his arm in the closed hold).
+    const double high = smoothstep((point.y - (s.y - 25)) / 20);
+    const glm::dquat turn = glm::angleAxis(kPi * (1 - high), glm::normalize(reach_dir - kUp));
+    return goal_of(turn * reach_dir, turn * -kUp, 0.5);
 }
 
 // A hand on a body point lets go when the point is out of reach: 1 within the comfortable reach,

@@ -30,6 +30,10 @@
 // 5. Reach with the body: when a joined pair's shoulders are further apart than 93 % of both
 //    arms' comfortable reach, each clavicle (a shoulder's parent with no other child) turns its
 //    shoulder toward the contact by half the shortfall, at most 30 degrees, with the pair's weight.
+// 6. Turns under the arm (turn_lift.h): while a dancer turns with a pair's hands held (palm or
+//    cup), the contact rises over the turner's head and follows it, only while the hold is fully
+//    on. Clear of the bodies: a joined pair's contact keeps 20 cm from both trunks' axes, a
+//    joined elbow 19 cm from the other's; a joined hand's fingers turn at most 6 rad/s.
 #pragma once
 
 #include "blend.h"
@@ -115,7 +119,7 @@ struct HandsReport {
     int near_own_trunk_frames = 0;
     // Held pairs (not the closed hold) while a dancer turns (its hips' heading changes by 120
     // degrees or more within half a second), and how many hold their hands above the turner's
-    // head (turns under the arm, issue 16 item 5: measured, not yet made).
+    // head (turns under the arm, point 6).
     int turn_held_pairs = 0;
     int turn_over_head = 0;
 };

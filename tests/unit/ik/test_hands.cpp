@@ -248,6 +248,29 @@ TEST_CASE("hands: in the closed hold her left hand slides down his upper arm, an
         CHECK(glm::length(p2.world_pose(f).positions[4] - animated2.world_pose(f).positions[4]) < 1e-6);
 }
 
+TEST_CASE("hands: her hand sliding down his arm below her shoulder turns over smoothly (no jump of the wrist)") {
+    // She steps back from 50 to 62 cm over 4 s: her hand's point slides from his shoulder down
+    // his hanging upper arm, below her shoulder, where the palm turns from down to toward it.
+    Motion l = dancer(false, 240), p = dancer(true, 240);
+    for (int f = 0; f < 240; ++f) {
+        p.root_positions[f].x = 50 + 12 * f / 240.0;
+        l.rotation(f, 5) = glm::angleAxis(0.3, glm::dvec3(0, 0, 1));  // his right upper arm hanging, a little forward
+    }
+    PlanKeys keys;
+    for (DancerKeys* d : {&keys.leader, &keys.partner})
+        for (auto& hand : d->hand) add_span(hand, -10, 10, "Opposite", Grip::Closed);
+    join_hands(l, p, keys, HandsOptions{});
+    double fastest = 0, lowest = INFINITY;
+    for (int f = 1; f < 240; ++f) {
+        WorldPose a = p.world_pose(f - 1), b = p.world_pose(f);
+        fastest = std::max(fastest, glm::length(b.positions[4] - a.positions[4]));
+        lowest = std::min(lowest, palm_point(p, b, 4).y - b.positions[2].y);
+    }
+    MESSAGE("her left wrist moves at most " << fastest << " cm a frame; her palm down to " << lowest << " cm from her shoulder's height");
+    REQUIRE(lowest < -16);  // the case: the point went below her shoulder by more than 15 cm
+    CHECK(fastest < 2.5);
+}
+
 TEST_CASE("hands: elbows bend only forward about their hinge, never past 150 degrees, straight only at full reach") {
     for (double apart : {70.0, 40.0, 15.0}) {  // comfortable, close, and too close to bend that far
         Motion l = dancer(false, 480), p = dancer(true, 480);
