@@ -37,9 +37,10 @@ constexpr double kLetGoBand = 15;              // cm beyond its reach over which
 constexpr double kLetGoSpeed = 4;              // 1/s: how fast it lets go or takes hold again (a quarter second)
 constexpr double kFingerBias = 20;             // cm (joined_goals)
 constexpr double kFingerSpeed = 6;             // rad/s: the most a joined hand's goal turns its fingers (joined_goals)
-constexpr double kElbowClear = 19;             // cm from the other dancer's trunk axis a joined arm's elbow keeps (its 12 cm + 5 + 2)
-constexpr double kContactClear = 20;           // cm from either trunk's axis a joined pair's contact keeps
+constexpr double kElbowClear = 22;             // cm from the other dancer's trunk axis a joined arm's elbow keeps (its 12 cm + 5 + 5)
+constexpr double kContactClear = 25;           // cm from either trunk's axis a joined pair's contact keeps
 constexpr double kLiftRamp = 0.35;             // s: how long held hands take to rise over a turner's head (turn_lift.h)
+constexpr double kLiftSettle = 0.2;            // s: and are down this long before a hold's blend window
 constexpr double kLiftAbove = 15;              // cm: how far over the top of the turner's head the contact rises
 constexpr double kLiftToward = 8;              // cm: and how far toward the other dancer (the hand circles above her head)
 constexpr double kSwivelSpeed = 3.0;            // rad/s: the most the limits' share of the swivel changes (about 1.5 cm of elbow a frame at 60 fps)
@@ -286,15 +287,18 @@ void add_trunk_limit(SwivelConstraints& k, const SwivelCircle& c, const glm::dve
 
 // A joined pair's contact kept kContactClear from both trunks' axes ([dancer][hips, neck]), so
 // that neither arm reaches through a body: pushed straight out from the nearest axis point (up
-// from the neck over it, as when the hands come down from a turn under the arm).
+// from the neck over it, as when the hands come down from a turn under the arm). Dancers close
+// together share the room between them: at most 45 % of their hips' distance from each (else
+// the two pushes would fight and the contact jump between them).
 glm::dvec3 clear_of_trunks(glm::dvec3 c, const glm::dvec3 (&trunks)[2][2]) {
+    const double clear = std::min(kContactClear, 0.45 * glm::length(horizontal(trunks[1][0] - trunks[0][0])));
     for (int d = 0; d < 2; ++d) {
         const glm::dvec3 q = nearest_on_segment(c, trunks[d][0], trunks[d][1]);
         const glm::dvec3 out = c - q;
         const double len = glm::length(out);
-        if (len >= kContactClear) continue;
+        if (len >= clear) continue;
         const glm::dvec3 away = unit_or(out, unit_or(horizontal(trunks[1 - d][0] - trunks[d][0]), {1, 0, 0}));
-        c += (kContactClear - len) * away;
+        c += (clear - len) * away;
     }
     return c;
 }
@@ -391,8 +395,9 @@ ArmIK solve_hand(Hand& h, const glm::dvec3& target, const HandGoal* goal, double
         // Outside the range: the feasible swivel nearest the previous frame's, not the wanted
         // one, so the elbow does not jump between the range's two ends as the wanted one
         // crosses the far side.
-        SwivelConstraints k = torso_swivel_limits(c, torso);
-        if (h.target.opposite) add_trunk_limit(k, c, s, h.other_trunk[0], h.other_trunk[1]);
+        SwivelConstraints k = torso_swivel_limits(c, torso), trunk;
+        if (h.target.opposite && o.clear_bodies) add_trunk_limit(trunk, c, s, h.other_trunk[0], h.other_trunk[1]);
+        if (trunk.count > 0) k.items[k.count++] = trunk.items[0];
         bool feasible = true;
         double wanted = psi;
         if (k.margin(psi) < 0) psi = previous;
@@ -406,6 +411,13 @@ ArmIK solve_hand(Hand& h, const glm::dvec3& target, const HandGoal* goal, double
         double from = continuing ? h.swivel_offset : weight >= 1 ? limited : wrap_pi(previous - wanted);
         double offset = swivel_toward(from, limited, kSwivelSpeed * h.motion->frame_time);
         psi = wanted + offset;
+        // Out of the other's trunk at once, not at the limits' pace (an animated elbow swinging
+        // toward the partner's body would lead the glide through it).
+        if (trunk.count > 0 && trunk.margin(psi) < 0) {
+            bool clear = true;
+            psi = nearest_feasible(trunk, psi, &clear);
+            offset = wrap_pi(psi - wanted);
+        }
         h.swivel_offset = offset;
     }
     // And the swivel as a whole turns at most kSwivelFollow from the previous frame's: where the
@@ -933,7 +945,7 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
             weight[size_t(f)] = std::max(joined_weight(*hands[k].spans, t, o.blend), joined_weight(*hands[3 - k].spans, t, o.blend));
         }
         for (int d = 0; d < 2; ++d)
-            if (bodies[d].head >= 0) lift[k][d] = turn_lift(turning[d], weight, leader.frame_time, kLiftRamp);
+            if (bodies[d].head >= 0) lift[k][d] = turn_lift(turning[d], weight, leader.frame_time, kLiftRamp, kLiftSettle);
     }
     for (int f = 0; f < report.frames; ++f) {
         double t = f * leader.frame_time;
@@ -1025,7 +1037,7 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
             }
             // Neither arm reaches through a body (the contact out of both trunks).
             const glm::dvec3 trunks[2][2] = {{hp.other_trunk[0], hp.other_trunk[1]}, {hl.other_trunk[0], hl.other_trunk[1]}};
-            if (grip != Grip::Closed) contact = clear_of_trunks(contact, trunks);
+            if (grip != Grip::Closed && o.clear_bodies) contact = clear_of_trunks(contact, trunks);
             // Joined hands move with the dancers, not with a wrist the example swings round in a
             // turn or a pass: the contact point moves at most kMaxContactSpeed from its last frame.
             if (hl.contact_frame == f - 1) {

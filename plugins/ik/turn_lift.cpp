@@ -52,15 +52,20 @@ std::vector<double> turn_weights(const Motion& m) {
 }
 
 std::vector<double> turn_lift(const std::vector<double>& turning, const std::vector<double>& held, double frame_time,
-                              double ramp) {
+                              double ramp, double settle) {
     const size_t n = std::min(turning.size(), held.size());
     const double step = ramp > 0 ? frame_time / ramp : 1.0;
     std::vector<double> early(turning.begin(), turning.begin() + std::ptrdiff_t(n)), inside(n);
     for (size_t f = 0; f < n; ++f) inside[f] = held[f] >= 1 ? 1.0 : 0.0;
-    spread(early, step, true);    // up before the turn, down after it
-    spread(inside, step, false);  // 0 where the hold is blended in or out
+    spread(early, step, true);  // up before the turn, down after it
+    // 0 where the hold is blended in or out and `settle` either side of that, then up over `ramp`.
+    const double span = ramp + settle;
+    spread(inside, span > 0 ? frame_time / span : 1.0, false);
     std::vector<double> lift(n);
-    for (size_t f = 0; f < n; ++f) lift[f] = smoothstep(std::min(early[f], inside[f]));
+    for (size_t f = 0; f < n; ++f) {
+        const double room = ramp > 0 ? (inside[f] * span - settle) / ramp : (inside[f] * span > settle ? 1.0 : 0.0);
+        lift[f] = smoothstep(std::min(early[f], std::clamp(room, 0.0, 1.0)));
+    }
     return lift;
 }
 

@@ -21,9 +21,11 @@ namespace duet::ik {
 std::vector<double> turn_weights(const Motion& m);
 
 // The lift of one pair toward one turner, per frame, in [0, 1]: `turning` (turn_weights) where
-// `held` (the pair's IK weight, per frame) is 1, within `ramp` seconds' rise and fall of both.
+// `held` (the pair's IK weight, per frame) is 1, within `ramp` seconds' rise and fall of both,
+// and 0 for `settle` seconds after the hold is full and before it lets go (the arm settles from
+// the lift before the blend window begins).
 std::vector<double> turn_lift(const std::vector<double>& turning, const std::vector<double>& held, double frame_time,
-                              double ramp);
+                              double ramp, double settle);
 
 // The contact point `contact` lifted toward `over` (the point above the turner's head) by
 // `lift`: first up, then across, so that a hand rising from between the partners goes round

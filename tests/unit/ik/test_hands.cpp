@@ -597,3 +597,43 @@ TEST_CASE("hands: a hold that ends mid-turn brings the hands down first: no popp
     MESSAGE("worst jump at a switch " << pop.worst_switch << " cm at " << pop.worst_time << " s, p99 " << pop.p99 << " cm");
     CHECK(pop.worst_switch <= 2 * pop.p99);
 }
+
+// The closest a point of segment [p0, p1] comes to segment [q0, q1] (sampled every 1/50).
+double closest(glm::dvec3 p0, glm::dvec3 p1, glm::dvec3 q0, glm::dvec3 q1) {
+    double best = INFINITY;
+    for (int i = 0; i <= 50; ++i) {
+        glm::dvec3 x = p0 + (i / 50.0) * (p1 - p0), d = q1 - q0;
+        glm::dvec3 y = q0 + std::clamp(glm::dot(x - q0, d) / glm::dot(d, d), 0.0, 1.0) * d;
+        best = std::min(best, glm::length(x - y));
+    }
+    return best;
+}
+
+TEST_CASE("hands: joined arms keep clear of the other dancer's trunk") {
+    // She stands close, beside his left: the joined hands' midpoint would be at his belly.
+    for (bool clear : {false, true}) {
+        Motion l = dancer(false, 240), p = dancer(true, 240);
+        for (auto& r : p.root_positions) r.x = 38, r.z = -20;
+        PlanKeys keys;
+        add_span(keys.partner.hand[1], -10, 10, "Opposite");
+        HandsOptions o;
+        o.clear_bodies = clear;
+        HandsReport r = join_hands(l, p, keys, o);
+        // Her right arm (5-6-7) from his trunk (hips 0 -> spine 1), and his left (2-3-4) from hers.
+        double nearest = INFINITY;
+        for (int f = 0; f < 240; f += 2) {
+            WorldPose a = l.world_pose(f), b = p.world_pose(f);
+            for (auto [s, e] : {std::pair{5, 6}, std::pair{6, 7}})
+                nearest = std::min(nearest, closest(b.positions[s], b.positions[e], a.positions[0], a.positions[1]));
+            for (auto [s, e] : {std::pair{2, 3}, std::pair{3, 4}})
+                nearest = std::min(nearest, closest(a.positions[s], a.positions[e], b.positions[0], b.positions[1]));
+        }
+        MESSAGE("clear " << clear << ": the joined arms come within " << nearest << " cm of the other's trunk axis; " << r.short_of_target << " short");
+        // (This trunk ends 20 cm under the shoulders: the arms come over its end.)
+        if (!clear) CHECK(nearest < 12);  // the case: an arm through the 12 cm trunk
+        else {
+            CHECK(nearest > 12);
+            CHECK(r.short_of_target == 0);
+        }
+    }
+}

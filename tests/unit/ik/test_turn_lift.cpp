@@ -43,13 +43,13 @@ TEST_CASE("turn lift: a spin turns, standing still does not") {
     CHECK(*std::max_element(still.begin(), still.end()) == 0);
 }
 
-TEST_CASE("turn lift: ahead of the turn, only while fully held, at most a ramp's worth a frame") {
+TEST_CASE("turn lift: ahead of the turn, only while fully held and settled, at most a ramp's worth a frame") {
     const int n = 360;
     std::vector<double> turning(n, 0.0), held(n, 0.0);
     for (int f = 150; f < 210; ++f) turning[f] = 1;                 // 2.5-3.5 s: turning
     for (int f = 60; f < 300; ++f) held[f] = f < 66 || f >= 294 ? 0.5 : 1;  // 1-5 s, blended at the ends
-    const double ramp = 0.35;
-    std::vector<double> lift = turn_lift(turning, held, kFrame, ramp);
+    const double ramp = 0.35, settle = 0.2;
+    std::vector<double> lift = turn_lift(turning, held, kFrame, ramp, settle);
     REQUIRE(lift.size() == n);
     CHECK(lift[180] == 1);                 // mid-turn: up
     CHECK(lift[150] == 1);                 // up as the turn begins ...
@@ -63,9 +63,9 @@ TEST_CASE("turn lift: ahead of the turn, only while fully held, at most a ramp's
     // A turn right at the end of a hold: the hands are down again when the hold lets go.
     std::vector<double> late(n, 0.0);
     for (int f = 280; f < 320; ++f) late[f] = 1;
-    std::vector<double> end = turn_lift(late, held, kFrame, ramp);
+    std::vector<double> end = turn_lift(late, held, kFrame, ramp, settle);
     CHECK(end[294] == 0);
-    CHECK(end[293] < 0.01);
+    CHECK(end[282] == 0);   // down a settling 0.2 s before the let-go begins
     CHECK(end[270] > 0.5);  // rising ahead of the turn ...
     CHECK(end[285] < 0.5);  // ... and coming down before the hold ends
 }
