@@ -290,7 +290,8 @@ void add_trunk_limit(SwivelConstraints& k, const SwivelCircle& c, const glm::dve
 // from the neck over it, as when the hands come down from a turn under the arm). Dancers close
 // together share the room between them: at most 45 % of their hips' distance from each (else
 // the two pushes would fight and the contact jump between them).
-glm::dvec3 clear_of_trunks(glm::dvec3 c, const glm::dvec3 (&trunks)[2][2]) {
+// `weight` (the pair's) scales the push: part-way into a hold it grows with the hold.
+glm::dvec3 clear_of_trunks(glm::dvec3 c, const glm::dvec3 (&trunks)[2][2], double weight) {
     const double clear = std::min(kContactClear, 0.45 * glm::length(horizontal(trunks[1][0] - trunks[0][0])));
     for (int d = 0; d < 2; ++d) {
         const glm::dvec3 q = nearest_on_segment(c, trunks[d][0], trunks[d][1]);
@@ -298,7 +299,7 @@ glm::dvec3 clear_of_trunks(glm::dvec3 c, const glm::dvec3 (&trunks)[2][2]) {
         const double len = glm::length(out);
         if (len >= clear) continue;
         const glm::dvec3 away = unit_or(out, unit_or(horizontal(trunks[1 - d][0] - trunks[d][0]), {1, 0, 0}));
-        c += (clear - len) * away;
+        c += weight * (clear - len) * away;
     }
     return c;
 }
@@ -412,8 +413,9 @@ ArmIK solve_hand(Hand& h, const glm::dvec3& target, const HandGoal* goal, double
         double offset = swivel_toward(from, limited, kSwivelSpeed * h.motion->frame_time);
         psi = wanted + offset;
         // Out of the other's trunk at once, not at the limits' pace (an animated elbow swinging
-        // toward the partner's body would lead the glide through it).
-        if (trunk.count > 0 && trunk.margin(psi) < 0) {
+        // toward the partner's body would lead the glide through it), once the hold is full
+        // (part-way into it, at once would jump the elbow inside the blend window).
+        if (trunk.count > 0 && weight >= 1 && trunk.margin(psi) < 0) {
             bool clear = true;
             psi = nearest_feasible(trunk, psi, &clear);
             offset = wrap_pi(psi - wanted);
@@ -1037,7 +1039,7 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
             }
             // Neither arm reaches through a body (the contact out of both trunks).
             const glm::dvec3 trunks[2][2] = {{hp.other_trunk[0], hp.other_trunk[1]}, {hl.other_trunk[0], hl.other_trunk[1]}};
-            if (grip != Grip::Closed && o.clear_bodies) contact = clear_of_trunks(contact, trunks);
+            if (grip != Grip::Closed && o.clear_bodies) contact = clear_of_trunks(contact, trunks, w);
             // Joined hands move with the dancers, not with a wrist the example swings round in a
             // turn or a pass: the contact point moves at most kMaxContactSpeed from its last frame.
             if (hl.contact_frame == f - 1) {
