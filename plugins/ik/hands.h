@@ -30,6 +30,10 @@
 // 5. Reach with the body: when a joined pair's shoulders are further apart than 93 % of both
 //    arms' comfortable reach, each clavicle (a shoulder's parent with no other child) turns its
 //    shoulder toward the contact by half the shortfall, at most 30 degrees, with the pair's weight.
+// 6. Turns under the arm (turn_lift.h): while a dancer turns with a pair's hands held (palm or
+//    cup), the contact rises over the turner's head and follows it, only while the hold is fully
+//    on. Clear of the bodies: a joined pair's contact keeps 25 cm from both trunks' axes, a
+//    joined elbow 22 cm from the other's (at once); a joined hand's fingers turn at most 6 rad/s.
 #pragma once
 
 #include "blend.h"
@@ -78,6 +82,8 @@ struct HandsOptions {
     bool limits = true;            // elbow hinge and flexion, swivel range (false: the thesis' free arm)
     bool contact = true;           // palm contact and hand orientation (false: wrist on wrist, as the thesis)
     bool lean = true;              // the clavicles lean toward a partner nearly out of reach (reach with the body)
+    bool turns = true;             // held hands rise over a turning dancer's head (turns under the arm)
+    bool clear_bodies = true;      // joined contacts and elbows keep clear of the trunks (false: as reached)
 };
 
 // A hand of a skeleton as the contact model sees it.
@@ -114,7 +120,7 @@ struct HandsReport {
     int near_own_trunk_frames = 0;
     // Held pairs (not the closed hold) while a dancer turns (its hips' heading changes by 120
     // degrees or more within half a second), and how many hold their hands above the turner's
-    // head (turns under the arm, issue 16 item 5: measured, not yet made).
+    // head (turns under the arm, point 6).
     int turn_held_pairs = 0;
     int turn_over_head = 0;
 };
@@ -127,6 +133,7 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
 struct PopReport {
     double p99 = 0;          // 99th percentile of per-frame joint motion over the clip (cm)
     double worst_switch = 0; // largest per-frame motion within a window around any switch (cm)
+    double worst_time = 0;   // when it is (s: the middle of that frame step)
     int switches = 0;
 };
 // `switches` in seconds; a frame counts as "at a switch" when within half the window (plus one

@@ -253,7 +253,8 @@ int w_popping(lua_State* L) {
             for (const auto& spans : d->hand)
                 for (double t : switch_times(spans)) switches.push_back(t);
         PopReport r = measure_popping(*m, switches, blend);
-        lua::push_fields(L, {{"p99", r.p99}, {"worst_switch", r.worst_switch}, {"switches", r.switches}});
+        lua::push_fields(L, {{"p99", r.p99}, {"worst_switch", r.worst_switch}, {"worst_time", r.worst_time},
+                             {"switches", r.switches}});
         return 1;
     });
 }

@@ -45,13 +45,24 @@ Skeleton upper_body() {
     return s;
 }
 
+// upper_body with a neck and a head (its centre 71 cm over the hips, a 10 cm ball round it).
+Skeleton with_head() {
+    Skeleton s = upper_body();
+    s.joints.push_back(joint("Neck", 1, {0, 25, 0}));
+    Joint head = joint("Head", int(s.joints.size()) - 1, {0, 6, 0});
+    head.has_end_site = true;
+    head.end_site = {0, 20, 0};
+    s.joints.push_back(head);
+    return s;
+}
+
 glm::dquat about_z(double a) { return glm::angleAxis(a, glm::dvec3(0, 0, 1)); }
 
 // Arms swinging forward and back; the partner stands 70 cm away facing the leader, half a
 // cycle out of phase so that the hands are apart when IK switches.
-Motion dancer(bool partner, int frames) {
+Motion dancer(bool partner, int frames, const Skeleton& skeleton = upper_body()) {
     Motion m;
-    m.skeleton = upper_body();
+    m.skeleton = skeleton;
     m.frame_time = 1.0 / 60;
     m.resize(frames);
     for (int f = 0; f < frames; ++f) {
@@ -235,6 +246,29 @@ TEST_CASE("hands: in the closed hold her left hand slides down his upper arm, an
     auto& [p2, animated2] = pa2;
     for (int f = 0; f < 120; f += 13)
         CHECK(glm::length(p2.world_pose(f).positions[4] - animated2.world_pose(f).positions[4]) < 1e-6);
+}
+
+TEST_CASE("hands: her hand sliding down his arm below her shoulder turns over smoothly (no jump of the wrist)") {
+    // She steps back from 50 to 62 cm over 4 s: her hand's point slides from his shoulder down
+    // his hanging upper arm, below her shoulder, where the palm turns from down to toward it.
+    Motion l = dancer(false, 240), p = dancer(true, 240);
+    for (int f = 0; f < 240; ++f) {
+        p.root_positions[f].x = 50 + 12 * f / 240.0;
+        l.rotation(f, 5) = glm::angleAxis(0.3, glm::dvec3(0, 0, 1));  // his right upper arm hanging, a little forward
+    }
+    PlanKeys keys;
+    for (DancerKeys* d : {&keys.leader, &keys.partner})
+        for (auto& hand : d->hand) add_span(hand, -10, 10, "Opposite", Grip::Closed);
+    join_hands(l, p, keys, HandsOptions{});
+    double fastest = 0, lowest = INFINITY;
+    for (int f = 1; f < 240; ++f) {
+        WorldPose a = p.world_pose(f - 1), b = p.world_pose(f);
+        fastest = std::max(fastest, glm::length(b.positions[4] - a.positions[4]));
+        lowest = std::min(lowest, palm_point(p, b, 4).y - b.positions[2].y);
+    }
+    MESSAGE("her left wrist moves at most " << fastest << " cm a frame; her palm down to " << lowest << " cm from her shoulder's height");
+    REQUIRE(lowest < -16);  // the case: the point went below her shoulder by more than 15 cm
+    CHECK(fastest < 2.5);
 }
 
 TEST_CASE("hands: elbows bend only forward about their hinge, never past 150 degrees, straight only at full reach") {
@@ -505,4 +539,101 @@ TEST_CASE("hands: arms near the other dancer's head or trunk are counted") {
     HandsReport close = join_hands(l, p, none, HandsOptions{});
     CHECK(close.near_other_trunk_frames > 60);
     CHECK(close.near_other_trunk_frames <= 120);
+}
+
+namespace {
+
+// A couple 45 cm apart, the partner spinning a full turn (clockwise from above) over
+// [spin, spin + 1] s, her right hand in his left (cup) over [1, end] s.
+struct TurnCase {
+    Motion leader, partner;
+    PlanKeys keys;
+};
+TurnCase turn_case(double spin, double end) {
+    TurnCase c{dancer(false, 360, with_head()), dancer(true, 360, with_head()), {}};
+    for (int f = 0; f < 360; ++f) {
+        double u = std::clamp((f / 60.0 - spin) / 1.0, 0.0, 1.0);
+        c.partner.root_positions[f].x = 45;
+        c.partner.rotation(f, 0) = glm::angleAxis(std::numbers::pi - 2 * std::numbers::pi * smoothstep(u), glm::dvec3(0, 1, 0));
+    }
+    add_span(c.keys.partner.hand[1], 1.0, end, "Opposite", Grip::Cup);
+    return c;
+}
+
+} // namespace
+
+TEST_CASE("hands: turning under the arm, the held hands go over the turner's head, clear of it") {
+    for (bool turns : {true, false}) {
+        TurnCase c = turn_case(2.0, 4.5);
+        HandsOptions o;
+        o.turns = turns;
+        HandsReport r = join_hands(c.leader, c.partner, c.keys, o);
+        MESSAGE("turns " << turns << ": " << r.turn_over_head << " of " << r.turn_held_pairs << " held pairs over her head");
+        REQUIRE(r.turn_held_pairs > 30);
+        if (!turns) {
+            CHECK(r.turn_over_head == 0);  // as animated: the hands stay between them
+            continue;
+        }
+        CHECK(r.turn_over_head >= 0.95 * r.turn_held_pairs);
+        CHECK(r.near_head_frames == 0);
+        CHECK(r.short_of_target == 0);
+        CHECK(r.contact_within_2cm == 1.0);
+        // The contact follows her round: mid-turn the joined palms are over her head, within
+        // 15 cm of its axis, whichever way she faces.
+        for (int f = 140; f <= 160; f += 5) {
+            WorldPose a = c.leader.world_pose(f), b = c.partner.world_pose(f);
+            glm::dvec3 palm = palm_point(c.leader, a, 4, 0.8), head = b.positions[b.positions.size() - 1];
+            CHECK(std::hypot(palm.x - head.x, palm.z - head.z) < 15);
+            CHECK(palm.y > head.y + 20);
+        }
+    }
+}
+
+TEST_CASE("hands: a hold that ends mid-turn brings the hands down first: no popping at the let-go") {
+    TurnCase c = turn_case(2.5, 3.3);
+    HandsReport r = join_hands(c.leader, c.partner, c.keys, HandsOptions{});
+    CHECK(r.turn_over_head > 0);
+    PopReport pop = measure_popping(c.partner, all_switches(c.keys), 0.2);
+    MESSAGE("worst jump at a switch " << pop.worst_switch << " cm at " << pop.worst_time << " s, p99 " << pop.p99 << " cm");
+    CHECK(pop.worst_switch <= 2 * pop.p99);
+}
+
+// The closest a point of segment [p0, p1] comes to segment [q0, q1] (sampled every 1/50).
+double closest(glm::dvec3 p0, glm::dvec3 p1, glm::dvec3 q0, glm::dvec3 q1) {
+    double best = INFINITY;
+    for (int i = 0; i <= 50; ++i) {
+        glm::dvec3 x = p0 + (i / 50.0) * (p1 - p0), d = q1 - q0;
+        glm::dvec3 y = q0 + std::clamp(glm::dot(x - q0, d) / glm::dot(d, d), 0.0, 1.0) * d;
+        best = std::min(best, glm::length(x - y));
+    }
+    return best;
+}
+
+TEST_CASE("hands: joined arms keep clear of the other dancer's trunk") {
+    // She stands close, beside his left: the joined hands' midpoint would be at his belly.
+    for (bool clear : {false, true}) {
+        Motion l = dancer(false, 240), p = dancer(true, 240);
+        for (auto& r : p.root_positions) r.x = 38, r.z = -20;
+        PlanKeys keys;
+        add_span(keys.partner.hand[1], -10, 10, "Opposite");
+        HandsOptions o;
+        o.clear_bodies = clear;
+        HandsReport r = join_hands(l, p, keys, o);
+        // Her right arm (5-6-7) from his trunk (hips 0 -> spine 1), and his left (2-3-4) from hers.
+        double nearest = INFINITY;
+        for (int f = 0; f < 240; f += 2) {
+            WorldPose a = l.world_pose(f), b = p.world_pose(f);
+            for (auto [s, e] : {std::pair{5, 6}, std::pair{6, 7}})
+                nearest = std::min(nearest, closest(b.positions[s], b.positions[e], a.positions[0], a.positions[1]));
+            for (auto [s, e] : {std::pair{2, 3}, std::pair{3, 4}})
+                nearest = std::min(nearest, closest(a.positions[s], a.positions[e], b.positions[0], b.positions[1]));
+        }
+        MESSAGE("clear " << clear << ": the joined arms come within " << nearest << " cm of the other's trunk axis; " << r.short_of_target << " short");
+        // (This trunk ends 20 cm under the shoulders: the arms come over its end.)
+        if (!clear) CHECK(nearest < 12);  // the case: an arm through the 12 cm trunk
+        else {
+            CHECK(nearest > 12);
+            CHECK(r.short_of_target == 0);
+        }
+    }
 }
