@@ -77,7 +77,7 @@ std::vector<Placed> place_steps(const std::string& dancer, const std::vector<Dan
         const bool travels = deg >= 180 - o.travel_degrees;  // a place change on purpose: kept as written
         const bool drifts_off = !travels && (dist > o.drift_cm || deg > o.drift_degrees);
         if (drifts_off)
-            drifts.push_back({dancer, move.front().step->move, move.front().beat + 1, move.back().beat + 1, dist, deg, o.correct_drift});
+            drifts.push_back({dancer, move.front().step->move, move.front().beat, move.back().beat, dist, deg, o.correct_drift});
         // The correction of the k-th of n placements of a foot: k/n of the rigid motion that
         // takes the foot's end placement back onto its start.
         auto corrected = [&](int f, FootPlacement p, int k) {

@@ -37,10 +37,10 @@ std::vector<ReachWarning> held_out_of_reach(const DancePlan& plan, const Footpla
             continue;
         }
         if (open && out.back().move == move) {
-            out.back().last_beat = b.song_beat + 1;
+            out.back().last_song_beat = b.song_beat;
             out.back().distance = std::max(out.back().distance, d);
         } else {
-            out.push_back({move, b.song_beat + 1, b.song_beat + 1, d});
+            out.push_back({move, b.song_beat, b.song_beat, d});
             open = true;
         }
     }

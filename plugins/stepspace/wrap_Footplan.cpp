@@ -99,15 +99,15 @@ int w_footplans(lua_State* L) {
         lua_createtable(L, int(r.drifts.size()), 0);
         for (size_t i = 0; i < r.drifts.size(); ++i) {
             const MoveDrift& d = r.drifts[i];
-            lua::push_fields(L, {{"dancer", d.dancer}, {"move", d.move}, {"first_beat", d.first_beat},
-                                 {"last_beat", d.last_beat}, {"distance", d.distance}, {"degrees", d.degrees},
+            lua::push_fields(L, {{"dancer", d.dancer}, {"move", d.move}, {"first_beat", d.first_song_beat + 1},
+                                 {"last_beat", d.last_song_beat + 1}, {"distance", d.distance}, {"degrees", d.degrees},
                                  {"corrected", lua::boolean(d.corrected)}});
             lua_rawseti(L, -2, lua_Integer(i + 1));
         }
         lua_createtable(L, int(far.size()), 0);
         for (size_t i = 0; i < far.size(); ++i) {
-            lua::push_fields(L, {{"move", far[i].move}, {"distance", far[i].distance}, {"first_beat", far[i].first_beat},
-                                 {"last_beat", far[i].last_beat}});
+            lua::push_fields(L, {{"move", far[i].move}, {"distance", far[i].distance}, {"first_beat", far[i].first_song_beat + 1},
+                                 {"last_beat", far[i].last_song_beat + 1}});
             lua_rawseti(L, -2, lua_Integer(i + 1));
         }
         return 4;

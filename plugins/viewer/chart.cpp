@@ -31,7 +31,7 @@ Rgba of(Dancer d, uint8_t alpha = 255) {
 
 // One panel: the beats of one leader move (and whatever the partner does meanwhile).
 struct Group {
-    int first = 0, last = 0;  // DanceBeats
+    int first = 0, last = 0;  // 0-based song beats (the heading shows DanceBeats: + 1)
     std::string leader, partner;
     std::vector<const Footprint*> steps;
     std::vector<Footprint> stance;  // where each dancer's feet were when the move began
@@ -45,11 +45,11 @@ std::vector<Group> group_beats(const DancePlan& plan, const Footprints& prints) 
             starts = b.leader->beat_in_move == 0 || b.leader->move != groups.back().leader;
         if (starts) {
             groups.push_back({});
-            groups.back().first = b.song_beat + 1;
+            groups.back().first = b.song_beat;
             if (b.leader) groups.back().leader = b.leader->move;
         }
         Group& g = groups.back();
-        g.last = b.song_beat + 1;
+        g.last = b.song_beat;
         if (b.partner && g.partner.find(b.partner->move) == std::string::npos)
             g.partner += (g.partner.empty() ? "" : ", ") + b.partner->move;
     }
@@ -59,9 +59,9 @@ std::vector<Group> group_beats(const DancePlan& plan, const Footprints& prints) 
     size_t k = 0;
     for (Group& g : groups) {
         for (const auto& [key, p] : feet) g.stance.push_back(p);
-        while (k < prints.steps.size() && prints.steps[k].beat <= g.last) {
+        while (k < prints.steps.size() && prints.steps[k].song_beat <= g.last) {
             const Footprint& p = prints.steps[k++];
-            if (p.beat >= g.first) g.steps.push_back(&p);
+            if (p.song_beat >= g.first) g.steps.push_back(&p);
             feet[{int(p.dancer), int(p.foot)}] = p;
         }
     }
@@ -145,7 +145,7 @@ void panel(Drawing& d, const Group& g, float px, float py, const Layout& l, cons
     d.polygon({{px + 2, py + 2}, {px + o.panel - 2, py + 2}, {px + o.panel - 2, py + kHeader + o.panel - 2}, {px + 2, py + kHeader + o.panel - 2}},
               {248, 248, 250, 255}, {200, 200, 210, 255}, 1, "panel");
     char head[64];
-    std::snprintf(head, sizeof head, g.first == g.last ? "beat %d" : "beats %d-%d", g.first, g.last);
+    std::snprintf(head, sizeof head, g.first == g.last ? "beat %d" : "beats %d-%d", g.first + 1, g.last + 1);
     d.text({px + 10, py + 18}, head, kInk, 13, false, "beats");
     d.text({px + 10, py + 36}, "L " + (g.leader.empty() ? std::string("-") : g.leader), of(Dancer::Leader), 13, false, "move");
     d.text({px + 10, py + 54}, "P " + (g.partner.empty() ? std::string("-") : g.partner), of(Dancer::Partner), 13, false, "move");
@@ -167,7 +167,7 @@ void panel(Drawing& d, const Group& g, float px, float py, const Layout& l, cons
         std::vector<glm::vec2> pts;
         for (auto w : foot_outline(*p)) pts.push_back(map(w));
         char attr[96];
-        std::snprintf(attr, sizeof attr, "data-beat=\"%d\" data-dancer=\"%s\" data-foot=\"%s\"", p->beat, dancer_name(p->dancer),
+        std::snprintf(attr, sizeof attr, "data-beat=\"%d\" data-dancer=\"%s\" data-foot=\"%s\"", p->song_beat + 1, dancer_name(p->dancer),
                       foot_name(p->foot));
         d.polygon(pts, of(p->dancer, 150), of(p->dancer), 1, "step", attr);
     }
@@ -179,8 +179,8 @@ void panel(Drawing& d, const Group& g, float px, float py, const Layout& l, cons
     std::map<std::pair<int, int>, int> on_beat;
     for (const Footprint* p : g.steps) {
         const glm::vec2 c = map({float(p->x), float(p->z)});
-        const bool half = on_beat[{int(p->dancer), p->beat}]++ > 0;
-        const std::string label = std::to_string(p->beat) + (half ? "&" : "");
+        const bool half = on_beat[{int(p->dancer), p->song_beat}]++ > 0;
+        const std::string label = std::to_string(p->song_beat + 1) + (half ? "&" : "");
         const glm::vec2 at = free_spot(placed, c, 4.0f * float(label.size()) + 1, 7);
         if (glm::length(at - c) > 0.5f) d.line(c, at, kFaint);
         d.text({at.x, at.y + 4}, label, kInk, 13, true, "beat");

@@ -29,8 +29,8 @@ struct Couple {
     void finish(const Footplan* footplan = nullptr);
     // The length of the show: the song's, else the longest motion's, else the plan's.
     double duration() const;
-    // Seconds of a 1-based plan beat.
-    double beat_time(int beat) const { return clock.time(double(beat - 1)); }
+    // Seconds of a 0-based song beat.
+    double beat_time(int song_beat) const { return clock.time(double(song_beat)); }
     // The tempo at time t in beats per minute.
     double bpm_at(double t) const { return clock.bpm_at(t); }
 };

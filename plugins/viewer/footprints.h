@@ -24,7 +24,7 @@ struct Footprint {
     Dancer dancer = Dancer::Leader;
     Foot foot = Foot::Left;
     double x = 0, z = 0, yaw = 0;
-    int beat = 0;           // the plan's 1-based DanceBeat; 0 for the starting stance
+    int song_beat = -1;     // 0-based song beat (labels show it + 1, the plan's DanceBeat); -1: the stance
     double time = 0;        // seconds of the touch-down (0 for the stance)
     std::string move;       // the move it belongs to ("" for the stance)
 };

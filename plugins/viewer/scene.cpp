@@ -155,8 +155,8 @@ Scene build_scene(const Couple& c, double t, const SceneOptions& o) {
             int last_beat = -1;  // a second print on one beat is the step on its "and": "4&"
             for (const Footprint& p : c.prints.steps) {
                 if (int(p.dancer) != d) continue;
-                const bool half = p.beat == last_beat;
-                last_beat = p.beat;
+                const bool half = p.song_beat == last_beat;
+                last_beat = p.song_beat;
                 if (p.time < from || p.time > to) continue;
                 any = true;
                 FloorPrint fp{p, PrintState::Future, s.palette.of(p.dancer), 0.45f};
@@ -166,7 +166,7 @@ Scene build_scene(const Couple& c, double t, const SceneOptions& o) {
                 s.prints.push_back(fp);
                 if (o.labels) {
                     glm::vec3 col = fp.state == PrintState::Current ? glm::vec3(1.0f) : glm::vec3(0.9f);
-                    s.labels.push_back({glm::vec3(float(p.x), 1.0f, float(p.z)), std::to_string(p.beat) + (half ? "&" : ""), col});
+                    s.labels.push_back({glm::vec3(float(p.x), 1.0f, float(p.z)), std::to_string(p.song_beat + 1) + (half ? "&" : ""), col});
                 }
             }
             if (!any && current == nullptr) {

@@ -102,11 +102,11 @@ TEST_CASE("feet, hands and the HUD use one clock: the same time for every beat w
     c.song = song;
     c.plan = plan;
     c.finish();
-    for (int beat = 1; beat <= 36; ++beat) CHECK(std::abs(c.beat_time(beat) - expected_time(beat - 1)) < 1e-6);
+    for (int beat = 0; beat < 36; ++beat) CHECK(std::abs(c.beat_time(beat) - expected_time(beat)) < 1e-6);
     CHECK(c.bpm_at(10.0) == doctest::Approx(100));
     // The chart's footprints (viewer) are the footplan's.
     REQUIRE(c.prints.steps.size() == 72);
-    for (const viewer::Footprint& p : c.prints.steps) CHECK(std::abs(p.time - expected_time(p.beat - 1)) < 1e-6);
+    for (const viewer::Footprint& p : c.prints.steps) CHECK(std::abs(p.time - expected_time(p.song_beat)) < 1e-6);
 }
 
 TEST_CASE("the clock without a song: beat_at is time's inverse between beats, a written time included") {

@@ -143,8 +143,8 @@ TEST_CASE("a turn: the half turns land as planned; the two degrees it drifts are
     REQUIRE(raw.drifts.size() == 2);
     CHECK(raw.drifts[0].dancer == "leader");
     CHECK(raw.drifts[0].move == "TurnRight");
-    CHECK(raw.drifts[0].first_beat == 1);
-    CHECK(raw.drifts[0].last_beat == 8);
+    CHECK(raw.drifts[0].first_song_beat == 0);
+    CHECK(raw.drifts[0].last_song_beat == 7);
     CHECK(raw.drifts[0].degrees == doctest::Approx(2.0).epsilon(0.01));
     CHECK_FALSE(raw.drifts[0].corrected);
     const DancerFootplan& l = raw.footplan.leader;

@@ -27,12 +27,12 @@ TEST_CASE("footplan reach: held beats whose dancers stand too far apart, joined 
     const auto far = warnings(150, 1);
     REQUIRE(far.size() == 1);
     CHECK(far[0].move == "Mambo");
-    CHECK(far[0].first_beat == 1);
-    CHECK(far[0].last_beat >= 7);
+    CHECK(far[0].first_song_beat == 0);
+    CHECK(far[0].last_song_beat >= 6);
     CHECK(far[0].distance > kHeldReach);
     CHECK(far[0].distance < 200);
     // Beats without IK are not held: no warning for them.
     const auto later = warnings(150, 5);
     REQUIRE(later.size() == 1);
-    CHECK(later[0].first_beat >= 5);
+    CHECK(later[0].first_song_beat >= 4);
 }

@@ -23,7 +23,7 @@ TEST_CASE("the leader's Mambo lands where docs/formats.md's worked example says"
     CHECK(leader[0].foot == Foot::Left);
     CHECK(leader[0].x == doctest::Approx(20));
     CHECK(leader[0].z == doctest::Approx(-10));
-    CHECK(leader[0].beat == 1);
+    CHECK(leader[0].song_beat == 0);
     // Beat 2: right back onto its place, 20 back and 20 right of the left.
     CHECK(leader[1].foot == Foot::Right);
     CHECK(leader[1].x == doctest::Approx(0));
@@ -31,9 +31,9 @@ TEST_CASE("the leader's Mambo lands where docs/formats.md's worked example says"
     // Beat 3: left closes beside the right.
     CHECK(leader[2].x == doctest::Approx(0));
     CHECK(leader[2].z == doctest::Approx(-10));
-    CHECK(leader[2].beat == 3);
+    CHECK(leader[2].song_beat == 2);
     // Beat 4 is the pause: the next print is beat 5.
-    CHECK(leader[3].beat == 5);
+    CHECK(leader[3].song_beat == 4);
 }
 
 TEST_CASE("the partner starts 70 cm away facing the leader, and her steps are in her own frame") {
@@ -96,7 +96,7 @@ TEST_CASE("a footplan's placements are used as they are, in time order") {
     Footprints f = footprints_from_footplan(fp);
     REQUIRE(f.steps.size() == 2);
     CHECK(f.steps[0].dancer == Dancer::Partner);
-    CHECK(f.steps[0].beat == 2);  // 0-based song beat 1 is plan beat 2
+    CHECK(f.steps[0].song_beat == 1);
     CHECK(f.steps[1].x == doctest::Approx(25));
     CHECK(f.steps[1].yaw == doctest::Approx(0.1));
 }

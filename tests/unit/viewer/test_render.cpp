@@ -72,13 +72,13 @@ TEST_CASE("the current footprints appear in their dancer's colour on the floor")
     RenderOptions o = small(CameraPreset::Top);
     o.width = 360;
     o.height = 360;
-    double t = c.beat_time(1) + 0.05;
+    double t = c.beat_time(0) + 0.05;
     Image img = snapshot(c, t, o);
     Camera cam = Camera::of(CameraPreset::Top);
     const Footprint* leader = nullptr;
     const Footprint* partner = nullptr;
     for (const auto& p : c.prints.steps) {
-        if (p.beat != 1) continue;
+        if (p.song_beat != 0) continue;
         (p.dancer == Dancer::Leader ? leader : partner) = &p;
     }
     REQUIRE(leader);

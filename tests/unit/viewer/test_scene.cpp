@@ -66,17 +66,17 @@ TEST_CASE("no hands are linked before the first beat or when the plan has none")
 
 TEST_CASE("the current and next footprints of each dancer are marked, older ones fade") {
     Couple c = mambo_couple(false);
-    double t = c.beat_time(2) + 0.01;  // just after beat 2
+    double t = c.beat_time(1) + 0.01;  // just after DanceBeat 2
     Scene s = build_scene(c, t);
     int current = 0, next = 0;
     for (const auto& p : s.prints) {
         if (p.state == PrintState::Current) {
             ++current;
-            CHECK(p.print.beat == 2);
+            CHECK(p.print.song_beat == 1);
         }
         if (p.state == PrintState::Next) {
             ++next;
-            CHECK(p.print.beat == 3);
+            CHECK(p.print.song_beat == 2);
         }
         if (p.state == PrintState::Past) CHECK(p.alpha < 0.5f);
     }

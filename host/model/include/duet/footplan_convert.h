@@ -52,8 +52,8 @@ struct FootplanOptions {
 struct MoveDrift {
     std::string dancer;      // "leader" or "partner"
     std::string move;
-    int first_beat = 0;      // 1-based song beats the move spans
-    int last_beat = 0;
+    int first_song_beat = 0; // 0-based song beats the move spans (Lua and messages add 1)
+    int last_song_beat = 0;
     double distance = 0;     // cm: the larger of the two feet's end-to-start distances
     double degrees = 0;      // the larger of the two feet's heading changes (absolute)
     bool corrected = false;  // taken out of the footplan

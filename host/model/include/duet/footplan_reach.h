@@ -13,8 +13,8 @@ namespace duet {
 
 struct ReachWarning {
     std::string move;    // the leader's move at those beats
-    int first_beat = 0;  // 1-based song beats; one move's beats joined until one is within reach
-    int last_beat = 0;
+    int first_song_beat = 0;  // 0-based song beats (Lua and messages add 1); one move's beats
+    int last_song_beat = 0;   // joined until one is within reach
     double distance = 0; // cm: the largest centre-to-centre distance over those beats
 };
 
