@@ -166,7 +166,9 @@ inline Boolean boolean(bool value) { return {value}; }
 
 // One named field of a table a binding returns, pushed as set_field would push it: an integer,
 // a number, a string, boolean() or measured(). Another type (a pointer, an unsigned count) does
-// not compile: cast it.
+// not compile: cast it. A Field only points at its key and string (no copy), so make it inside
+// the braced list passed to set_fields / push_fields, never keep one: a temporary string such as
+// {"name", a + b} lives to the end of that call and no longer.
 class Field {
 public:
     Field(const char* key, int value) : key_(key), kind_(Integer), integer_(value) {}
