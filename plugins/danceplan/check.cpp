@@ -115,18 +115,18 @@ private:
 
     void compare(const PlanBeat& b, const char* who, const PlanStep& s, const std::optional<PlanStep>& and_step,
                  const Move& move, bool ik) {
-        if (move_beat(s) < 1 || move_beat(s) > move.beats) {
+        if (s.beat_in_move < 0 || s.beat_in_move >= move.beats) {
             error(b, std::string(who) + " MoveBeat=" + std::to_string(move_beat(s)) + " does not fit " + move.type + " of Beats=" +
                          std::to_string(move.beats));
             return;
         }
-        PlanStep want = resolve_step(move, move_beat(s));
+        PlanStep want = resolve_step_on(move, s.beat_in_move);
         if (!ik) want.ik = IKState{};
         if (!same_step(s, want))
             error(b, std::string(who) + " step " + describe(s) + " differs from " + move.type + " beat " +
                          std::to_string(move_beat(s)) + " in " + m_.moves->path + ": " + describe(want));
         // The step on the "and" after the beat: there exactly when the move has one.
-        std::optional<PlanStep> want_and = resolve_and_step(move, move_beat(s));
+        std::optional<PlanStep> want_and = resolve_and_step_after(move, s.beat_in_move);
         if (want_and && !ik) want_and->ik = IKState{};
         const std::string half = std::to_string(move_beat(s)) + ".5";
         if (want_and && !and_step)

@@ -91,14 +91,14 @@ private:
         const ModelMove& mm = m_.graph[size_t(node)];
         const Move& lm = *mm.leader;
         const Move* pm = mm.matches.empty() ? nullptr : mm.matches[rng_.below(uint32_t(mm.matches.size()))];
-        for (int b = 1; b <= lm.beats; ++b) {
+        for (int b = 0; b < lm.beats; ++b) {
             PlanBeat pb;
-            pb.song_beat = pos_ + b - 1;
-            pb.time = micro(song_.beats[size_t(pos_ + b - 1)].time);
-            pb.leader = resolve_step(lm, b);
-            if (pm && b <= pm->beats) pb.partner = resolve_step(*pm, b);
-            pb.leader_and = resolve_and_step(lm, b);
-            if (pm && b <= pm->beats) pb.partner_and = resolve_and_step(*pm, b);
+            pb.song_beat = pos_ + b;
+            pb.time = micro(song_.beats[size_t(pos_ + b)].time);
+            pb.leader = resolve_step_on(lm, b);
+            if (pm && b < pm->beats) pb.partner = resolve_step_on(*pm, b);
+            pb.leader_and = resolve_and_step_after(lm, b);
+            if (pm && b < pm->beats) pb.partner_and = resolve_and_step_after(*pm, b);
             if (!mm.rule->ik) {
                 pb.leader->ik = IKState{};
                 if (pb.partner) pb.partner->ik = IKState{};

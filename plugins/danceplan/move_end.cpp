@@ -33,9 +33,9 @@ MoveEnd move_end(const Move& move) {
     auto take = [&](const PlanStep& s) {
         if (s.foot == kFootLeft || s.foot == kFootRight) feet[s.foot] = place(feet[1 - s.foot], s.x, s.z, s.rot);
     };
-    for (int b = 1; b <= move.beats; ++b) {
-        take(resolve_step(move, b));
-        if (const auto half = resolve_and_step(move, b)) take(*half);  // the step on the "and" (Beat="3.5")
+    for (int b = 0; b < move.beats; ++b) {
+        take(resolve_step_on(move, b));
+        if (const auto half = resolve_and_step_after(move, b)) take(*half);  // the step on the "and" (Beat="3.5")
     }
     MoveEnd e;
     e.x = (feet[0].x + feet[1].x) / 2;

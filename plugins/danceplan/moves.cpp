@@ -19,10 +19,10 @@ const char* group_name(MoveGroup g) {
 
 namespace {
 
-PlanStep resolve(const Move& move, int beat, const MoveStep* m) {
+PlanStep resolve(const Move& move, int beat_in_move, const MoveStep* m) {
     PlanStep s;
     s.move = move.type;
-    s.beat_in_move = beat - 1;  // a move's Beat is 1-based
+    s.beat_in_move = beat_in_move;
     if (m) {
         s.foot = m->foot;
         // + 0.0 turns a -0 (direction -1 times size 0) into 0, so files never show "-0".
@@ -36,12 +36,14 @@ PlanStep resolve(const Move& move, int beat, const MoveStep* m) {
 
 } // namespace
 
-PlanStep resolve_step(const Move& move, int beat) { return resolve(move, beat, move.step(beat)); }
+std::string beat_attribute(const MoveStep& s) { return std::to_string(move_beat(s)) + (s.half ? ".5" : ""); }
 
-std::optional<PlanStep> resolve_and_step(const Move& move, int beat) {
-    const MoveStep* m = move.and_step(beat);
+PlanStep resolve_step_on(const Move& move, int beat_in_move) { return resolve(move, beat_in_move, move.step_on(beat_in_move)); }
+
+std::optional<PlanStep> resolve_and_step_after(const Move& move, int beat_in_move) {
+    const MoveStep* m = move.and_step_after(beat_in_move);
     if (!m) return std::nullopt;
-    return resolve(move, beat, m);
+    return resolve(move, beat_in_move, m);
 }
 
 const Move* MoveSet::find(std::string_view type) const {
@@ -116,7 +118,7 @@ MoveStep read_step(const XmlFile& f, const XMLElement& e, const Move& move) {
     if (half && (n < 1 || n >= move.beats))
         f.fail(e, fits + "(expected a half beat from 1.5 to " + std::to_string(move.beats - 1) +
                       ".5: the last step is on the move's last beat, and the \"and\" after it belongs to the next move)");
-    s.beat = int(n);
+    s.beat_in_move = int(n) - 1;  // the file counts a move's beats from 1
     s.half = half;
     if (half && s.foot == kFootNone)
         f.fail(e, std::string("Foot=\"2\" on Beat=\"") + beat + "\" (expected 0 = left or 1 = right: a half beat without a step needs no <Step>)");
@@ -150,25 +152,24 @@ Move read_move(const XmlFile& f, const XMLElement& e, MoveGroup group) {
     m.size_x = size_attribute(f, e, "SizeX");
     m.size_z = size_attribute(f, e, "SizeZ");
     m.beats = f.integer(e, "Beats", 1, kMaxMoveBeats);
-    m.step_at_beat.assign(size_t(m.beats) + 1, -1);
-    m.and_at_beat.assign(size_t(m.beats) + 1, -1);
-    // Beats in half beats, for ordering: 2 * beat, + 1 on the "and".
-    auto halves = [](const MoveStep& s) { return 2 * s.beat + (s.half ? 1 : 0); };
-    auto name = [](const MoveStep& s) { return std::to_string(s.beat) + (s.half ? ".5" : ""); };
+    m.step_index.assign(size_t(m.beats), -1);
+    m.and_index.assign(size_t(m.beats), -1);
+    // Beats in half beats, for ordering: 2 * beat_in_move, + 1 on the "and".
+    auto halves = [](const MoveStep& s) { return 2 * s.beat_in_move + (s.half ? 1 : 0); };
     f.for_each_child(e, {"Step"}, [&](const XMLElement& c) {
         MoveStep s = read_step(f, c, m);
         if (!m.steps.empty() && s.half && halves(s) == halves(m.steps.back()))
-            f.fail(c, "a second step on Beat=\"" + name(s) + "\" (first on line " + std::to_string(m.steps.back().line) +
+            f.fail(c, "a second step on Beat=\"" + beat_attribute(s) + "\" (first on line " + std::to_string(m.steps.back().line) +
                           "; expected one step per beat or half beat)");
         if (!m.steps.empty() && halves(s) <= halves(m.steps.back()))
-            f.fail(c, "Beat=\"" + name(s) + "\" does not follow Beat=\"" + name(m.steps.back()) +
+            f.fail(c, "Beat=\"" + beat_attribute(s) + "\" does not follow Beat=\"" + beat_attribute(m.steps.back()) +
                           "\" (expected steps in increasing beat order, one per beat)");
-        (s.half ? m.and_at_beat : m.step_at_beat)[size_t(s.beat)] = int(m.steps.size());
+        (s.half ? m.and_index : m.step_index)[size_t(s.beat_in_move)] = int(m.steps.size());
         m.steps.push_back(std::move(s));
     });
     if (m.steps.empty()) f.fail(e, "move " + m.type + " has no <Step> (expected its steps, the last on Beat=\"" + std::to_string(m.beats) + "\")");
-    if (m.steps.back().beat != m.beats)
-        f.fail(e, "move " + m.type + " ends on Beat=\"" + std::to_string(m.steps.back().beat) + "\" but has Beats=\"" +
+    if (m.steps.back().beat_in_move != m.beats - 1)
+        f.fail(e, "move " + m.type + " ends on Beat=\"" + std::to_string(move_beat(m.steps.back())) + "\" but has Beats=\"" +
                       std::to_string(m.beats) + "\" (expected the last step on the move's last beat)");
     return m;
 }

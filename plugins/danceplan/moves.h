@@ -15,17 +15,25 @@ namespace duet::danceplan {
 // Longest move accepted, in beats.
 constexpr int kMaxMoveBeats = 4096;
 
+// Beats are 0-based here, like every beat inside the types (duet/danceplan.h): a step's
+// `beat_in_move` is the file's Beat - 1, as in PlanStep. Only moves.cpp reads the file's numbers,
+// and messages quote them through move_beat() / beat_attribute().
 struct MoveStep {
     int foot = kFootNone;
     int dir_x = 0, dir_z = 0;          // each -1, 0 or 1
     double rot = 0;                    // degrees, (-180, 180]
-    int beat = 1;                      // 1..Beats of its move
-    bool half = false;                 // on the "and" after `beat` (Beat="4.5"), before Beats
+    int beat_in_move = 0;              // 0-based beat of its move, 0..beats-1 (the file's Beat - 1)
+    bool half = false;                 // on the "and" after `beat_in_move` (Beat="4.5": 3), before the last beat
     std::optional<double> override_x;  // <Override X>: replaces SizeX for this step
     std::optional<double> override_z;
     IKState ik;                        // <IK>, or IKHand::None without one
     int line = 0;
 };
+
+// The whole part of the step's Beat attribute: 4 for Beat="4" and for Beat="4.5".
+inline int move_beat(const MoveStep& s) { return s.beat_in_move + 1; }
+// The step's Beat attribute as written: "4", or "4.5" on the "and".
+std::string beat_attribute(const MoveStep& s);
 
 enum class MoveGroup { Leader, Partner, Both };
 const char* group_name(MoveGroup g);
@@ -35,30 +43,30 @@ struct Move {
     MoveGroup group = MoveGroup::Leader;
     double size_x = 0, size_z = 0;
     int beats = 1;
-    std::vector<MoveStep> steps;    // strictly increasing beats, the last one on `beats`
-    std::vector<int> step_at_beat;  // index into steps for beats 1..beats (slot 0 unused), -1: none
-    std::vector<int> and_at_beat;   // the same for the half beats after beats 1..beats-1
+    std::vector<MoveStep> steps;  // strictly increasing beats, the last one on the last beat (beats - 1)
+    std::vector<int> step_index;  // index into steps for each beat_in_move 0..beats-1, -1: none
+    std::vector<int> and_index;   // the same for the "and" after beats 0..beats-2
     int line = 0;
 
-    // The step on a 1-based beat of the move, or nullptr when the move has none there.
-    const MoveStep* step(int beat) const {
-        if (beat < 1 || beat > beats || step_at_beat[beat] < 0) return nullptr;
-        return &steps[step_at_beat[beat]];
+    // The step on a 0-based beat of the move, or nullptr when the move has none there.
+    const MoveStep* step_on(int beat_in_move) const {
+        if (beat_in_move < 0 || beat_in_move >= beats || step_index[size_t(beat_in_move)] < 0) return nullptr;
+        return &steps[size_t(step_index[size_t(beat_in_move)])];
     }
-    // The step on the "and" after a 1-based beat, or nullptr.
-    const MoveStep* and_step(int beat) const {
-        if (beat < 1 || beat >= beats || and_at_beat[beat] < 0) return nullptr;
-        return &steps[and_at_beat[beat]];
+    // The step on the "and" after a 0-based beat, or nullptr.
+    const MoveStep* and_step_after(int beat_in_move) const {
+        if (beat_in_move < 0 || beat_in_move >= beats - 1 || and_index[size_t(beat_in_move)] < 0) return nullptr;
+        return &steps[size_t(and_index[size_t(beat_in_move)])];
     }
     bool for_leader() const { return group != MoveGroup::Partner; }
     bool for_partner() const { return group != MoveGroup::Leader; }
 };
 
-// The plan step a move's step becomes: coordinates multiplied out, IK copied. A beat of the
-// move without a <Step> is a null step (Foot 2) of the same move.
-PlanStep resolve_step(const Move& move, int beat);
-// The plan step on the "and" after `beat`, when the move has one there (no null steps on halves).
-std::optional<PlanStep> resolve_and_step(const Move& move, int beat);
+// The plan step a move's step on a 0-based beat becomes: coordinates multiplied out, IK copied,
+// the same beat_in_move. A beat of the move without a <Step> is a null step (Foot 2) of the same move.
+PlanStep resolve_step_on(const Move& move, int beat_in_move);
+// The plan step on the "and" after a 0-based beat, when the move has one there (no null steps on halves).
+std::optional<PlanStep> resolve_and_step_after(const Move& move, int beat_in_move);
 
 struct MoveSet {
     std::string path;

@@ -38,11 +38,11 @@ int w_Moves_move(lua_State* L) {
         lua::set_fields(L, {{"type", m->type}, {"group", group_name(m->group)}, {"size_x", m->size_x},
                             {"size_z", m->size_z}, {"beats", m->beats}});
         lua_createtable(L, m->beats, 0);
-        for (int b = 1; b <= m->beats; ++b) {
-            PlanStep s = resolve_step(*m, b);
-            lua::push_fields(L, {{"beat", b}, {"foot", s.foot}, {"x", s.x}, {"z", s.z}, {"rot", s.rot},
+        for (int b = 0; b < m->beats; ++b) {
+            PlanStep s = resolve_step_on(*m, b);
+            lua::push_fields(L, {{"beat", move_beat(s)}, {"foot", s.foot}, {"x", s.x}, {"z", s.z}, {"rot", s.rot},
                                  {"ik", ik_hand_name(s.ik.hand)}, {"ik_target", s.ik.target}});
-            lua_rawseti(L, -2, b);
+            lua_rawseti(L, -2, move_beat(s));  // Lua counts the steps from 1, as the file does
         }
         lua_setfield(L, -2, "steps");
         return 1;

@@ -14,7 +14,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         duet::danceplan::MoveSet set =
             duet::danceplan::load_moves(std::string(reinterpret_cast<const char*>(data), size), "fuzz.xml");
         for (const auto& move : set.moves)
-            for (int beat = 1; beat <= move.beats; ++beat) (void)duet::danceplan::resolve_step(move, beat);
+            for (int beat = 0; beat < move.beats; ++beat) {
+                (void)duet::danceplan::resolve_step_on(move, beat);
+                (void)duet::danceplan::resolve_and_step_after(move, beat);
+            }
     } catch (const duet::Error&) {
         // bad input, reported: fine
     }

@@ -64,7 +64,7 @@ inline void check_plan_properties(const DancePlan& p, const Rules& r, const Move
             REQUIRE(move_beat(*step) <= mv->beats);
             const MoveStep* ms = nullptr;
             for (const MoveStep& s : mv->steps)
-                if (s.beat == move_beat(*step) && !s.half) ms = &s;
+                if (s.beat_in_move == step->beat_in_move && !s.half) ms = &s;
             if (!ms) {
                 REQUIRE(step->foot == kFootNone);
                 continue;
@@ -82,7 +82,7 @@ inline void check_plan_properties(const DancePlan& p, const Rules& r, const Move
             const auto& step = who == 0 ? b.leader : b.partner;
             const auto& half = who == 0 ? b.leader_and : b.partner_and;
             if (!step) continue;
-            const MoveStep* ms = m.find(step->move)->and_step(move_beat(*step));
+            const MoveStep* ms = m.find(step->move)->and_step_after(step->beat_in_move);
             REQUIRE(bool(half) == bool(ms));
             if (!ms) continue;
             REQUIRE(half->foot == ms->foot);

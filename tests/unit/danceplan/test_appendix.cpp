@@ -34,20 +34,21 @@ TEST_CASE("the appendix moves resolve to the coordinates docs/formats.md works o
     CHECK(m.partner_names().size() == 6);
     CHECK(m.problems.empty());
     const Move& mambo = *m.leader("Mambo");
-    PlanStep s1 = resolve_step(mambo, 1), s2 = resolve_step(mambo, 2), s3 = resolve_step(mambo, 3), s4 = resolve_step(mambo, 4);
+    // Beats 1..4 of the file are beat_in_move 0..3.
+    PlanStep s1 = resolve_step_on(mambo, 0), s2 = resolve_step_on(mambo, 1), s3 = resolve_step_on(mambo, 2), s4 = resolve_step_on(mambo, 3);
     CHECK((s1.foot == 0 && s1.x == 20 && s1.z == -20));
     CHECK((s2.foot == 1 && s2.x == -20 && s2.z == 20));
     CHECK((s3.foot == 0 && s3.x == 0 && s3.z == -20));
     CHECK((s4.foot == 2 && s4.x == 0 && s4.z == 0));
-    PlanStep c1 = resolve_step(*m.leader("Cumbia"), 1);  // Dir (-1,-1), Override (35,15)
+    PlanStep c1 = resolve_step_on(*m.leader("Cumbia"), 0);  // Dir (-1,-1), Override (35,15)
     CHECK((c1.x == -35 && c1.z == -15 && c1.rot == 90));
-    CHECK(!std::signbit(resolve_step(*m.leader("Cumbia"), 3).x));  // 0 * SizeX 0 is 0, never -0
-    CHECK(resolve_step(*m.leader("TurnRight"), 2).rot == -179);
-    PlanStep p1 = resolve_step(*m.partner("Mambo_P"), 1);
+    CHECK(!std::signbit(resolve_step_on(*m.leader("Cumbia"), 2).x));  // 0 * SizeX 0 is 0, never -0
+    CHECK(resolve_step_on(*m.leader("TurnRight"), 1).rot == -179);
+    PlanStep p1 = resolve_step_on(*m.partner("Mambo_P"), 0);
     CHECK(p1.ik.hand == IKHand::Both);
     CHECK(p1.ik.target == "Opposite");
-    CHECK(resolve_step(*m.partner("Cumbia_P"), 1).ik.hand == IKHand::Left);
-    CHECK(resolve_step(*m.partner("TurnRight_P"), 1).ik.hand == IKHand::None);
+    CHECK(resolve_step_on(*m.partner("Cumbia_P"), 0).ik.hand == IKHand::Left);
+    CHECK(resolve_step_on(*m.partner("TurnRight_P"), 0).ik.hand == IKHand::None);
     CHECK(m.partner("Mambo") == nullptr);
     CHECK(m.leader("Mambo_P") == nullptr);
 }

@@ -43,9 +43,9 @@ void put(const PlanStep& s, Spot feet[2]) {
                     sup.yaw + s.rot};
 }
 void walk(const Move& move, Spot feet[2]) {
-    for (int b = 1; b <= move.beats; ++b) {
-        put(resolve_step(move, b), feet);
-        if (auto a = resolve_and_step(move, b)) put(*a, feet);
+    for (int b = 0; b < move.beats; ++b) {
+        put(resolve_step_on(move, b), feet);
+        if (auto a = resolve_and_step_after(move, b)) put(*a, feet);
     }
 }
 
@@ -149,9 +149,9 @@ TEST_CASE("half-beat steps: kept through the plan file, and quick in the footpla
     Rules r = dance_rules("cha-cha");
     MoveSet m = dance_moves("cha-cha");
     const Move& basic = *m.leader("Basic");
-    REQUIRE(basic.and_step(3));
-    CHECK(!basic.and_step(4));
-    CHECK(basic.and_step(3)->foot == kFootRight);
+    REQUIRE(basic.and_step_after(2));  // Beat="3.5": the "and" after the third beat
+    CHECK(!basic.and_step_after(3));
+    CHECK(basic.and_step_after(2)->foot == kFootRight);
     Song song = steady_song(120, 64);
     GenerateOptions o;
     o.seed = 3;

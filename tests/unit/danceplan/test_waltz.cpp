@@ -28,8 +28,8 @@ TEST_CASE("a box step closes: six relative steps bring both feet back where they
         double left[2] = {0, 0}, right[2] = {0, 0};
         if (std::string(name) == "Box") left[1] = -20; else right[1] = 20;
         const Move& box = *m.find(name);
-        for (int b = 1; b <= box.beats; ++b) {
-            PlanStep s = resolve_step(box, b);
+        for (int b = 0; b < box.beats; ++b) {
+            PlanStep s = resolve_step_on(box, b);
             double* active = s.foot == kFootLeft ? left : right;
             double* support = s.foot == kFootLeft ? right : left;
             active[0] = support[0] + s.x;
