@@ -12,6 +12,9 @@ assert(rules:edges("TurnRight")[2] == "Cumbia")
 assert(#moves:leader() == 6 and #moves:partner() == 6)
 local mambo = moves:move("Mambo")
 assert(mambo.beats == 8 and mambo.steps[1].x == 20 and mambo.steps[1].z == -20)
+-- steps[n] is the file's Beat="n": Beat="3" steps the left foot back, Beat="4" is the pause.
+assert(mambo.steps[3].beat == 3 and mambo.steps[3].foot == 0 and mambo.steps[3].x == 0 and mambo.steps[3].z == -20)
+assert(mambo.steps[4].beat == 4 and mambo.steps[4].foot == 2 and #mambo.steps == 8)
 -- The thesis' TurnRight turns 358 degrees and TurnRight_P leaves her feet 179 degrees apart: lint
 -- warns of them (media/salsa has both fixed), and of nothing else.
 for _, p in ipairs(danceplan.lint(rules, moves)) do
