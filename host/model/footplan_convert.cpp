@@ -167,10 +167,10 @@ FootplanResult make_footplans(const DancePlan& plan, const Song& song, const Foo
     int last_beat = -1;  // messages quote the plan file's 1-based DanceBeat
     for (const PlanBeat& b : plan.beats) {
         if (b.song_beat < 0) throw Error(at_line(plan.source.empty() ? "danceplan" : plan.source, b.line,
-                                                 "DanceBeat " + std::to_string(b.song_beat + 1) + " (expected a song beat, 1 or more)"));
+                                                 "DanceBeat " + std::to_string(dance_beat(b)) + " (expected a song beat, 1 or more)"));
         if (b.song_beat <= last_beat)
             throw Error(at_line(plan.source.empty() ? "danceplan" : plan.source, b.line,
-                                "DanceBeat " + std::to_string(b.song_beat + 1) + " after beat " + std::to_string(last_beat + 1) +
+                                "DanceBeat " + std::to_string(dance_beat(b)) + " after beat " + std::to_string(last_beat + 1) +
                                     " (expected increasing beats)"));
         last_beat = b.song_beat;
     }

@@ -160,13 +160,13 @@ DancePlan generate(const Song& song, const Rules& rules, const MoveSet& moves, c
     return plan;
 }
 
-DancePlan regenerate_from(const DancePlan& old, int beat, const Song& song, const Rules& rules, const MoveSet& moves,
+DancePlan regenerate_from_song_beat(const DancePlan& old, int song_beat, const Song& song, const Rules& rules, const MoveSet& moves,
                           const GenerateOptions& options) {
     Model model = checked_model(song, rules, moves, options);
     DancePlan plan = new_plan(song, model, options);
     // The cut: the first kept-out beat, moved back to the start of its move.
     size_t cut = 0;
-    while (cut < old.beats.size() && dance_beat(old.beats[cut]) < beat) ++cut;
+    while (cut < old.beats.size() && old.beats[cut].song_beat < song_beat) ++cut;
     while (cut > 0 && cut < old.beats.size() && old.beats[cut].leader && old.beats[cut].leader->beat_in_move > 0) --cut;
     int prev = -1, pos = 0;
     for (size_t i = 0; i < cut; ++i) {

@@ -44,10 +44,10 @@ struct GenerateOptions {
 // without beats or bad options. Warnings (lint's and the generator's) are in plan.warnings.
 DancePlan generate(const Song& song, const Rules& rules, const MoveSet& moves, const GenerateOptions& options);
 
-// Keeps the beats of `plan` before the move holding 1-based song beat `beat` (a move is never
-// cut, so the cut moves back to that move's first beat) and generates the rest of the song
-// from there, continuing from the last kept move.
-DancePlan regenerate_from(const DancePlan& plan, int beat, const Song& song, const Rules& rules, const MoveSet& moves,
+// Keeps the beats of `plan` before the move holding 0-based `song_beat` (a move is never cut,
+// so the cut moves back to that move's first beat) and generates the rest of the song from
+// there, continuing from the last kept move.
+DancePlan regenerate_from_song_beat(const DancePlan& plan, int song_beat, const Song& song, const Rules& rules, const MoveSet& moves,
                           const GenerateOptions& options);
 
 // The song's mean tempo in beats per second, rounded to 6 decimals (the plan's BeatsPerSecond).

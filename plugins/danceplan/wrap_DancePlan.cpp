@@ -138,8 +138,8 @@ int w_DancePlan_regenerate_from(lua_State* L) {
         if (beat < 1) lua::arg_error(L, 2, "beat >= 1 expected");
         lua::Options o(L, 3, "plan:regenerate_from", {"song", "rules", "moves", "seed", "first", "combination_chance", "parts"});
         GenerateInput in = read_generate_input(L, o);
-        int at = beat > kMaxSongBeats ? kMaxSongBeats : int(beat);
-        push_plan(L, std::make_shared<DancePlan>(regenerate_from(*old, at, *in.song, *in.rules, *in.moves, in.options)));
+        int song_beat = beat > kMaxSongBeats ? kMaxSongBeats - 1 : int(beat) - 1;
+        push_plan(L, std::make_shared<DancePlan>(regenerate_from_song_beat(*old, song_beat, *in.song, *in.rules, *in.moves, in.options)));
         return 1;
     });
 }

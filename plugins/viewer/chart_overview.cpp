@@ -33,7 +33,7 @@ Rgba colour_of(size_t i, size_t n) {
     return {byte(r), byte(g), byte(b), 255};
 }
 
-// Consecutive beats of one move: [first, last] DanceBeats.
+// Consecutive beats of one move: [first, last] song beats (0-based, inclusive).
 struct Run {
     int first, last;
     std::string move;
@@ -45,19 +45,19 @@ std::vector<Run> runs(const DancePlan& plan, bool leader) {
         const auto& step = leader ? b.leader : b.partner;
         if (!step) continue;
         bool joins = !out.empty() && out.back().move == step->move && step->beat_in_move != 0;
-        if (joins) out.back().last = b.song_beat + 1;
-        else out.push_back({b.song_beat + 1, b.song_beat + 1, step->move});
+        if (joins) out.back().last = b.song_beat;
+        else out.push_back({b.song_beat, b.song_beat, step->move});
     }
     return out;
 }
 
 float row_top(int row) { return float(kTitleH + row * kRowH); }
 
-// A block from beat `first` to `last` (1-based, inclusive) at `y` within each row, split at rows.
+// A block from song beat `first` to `last` (0-based, inclusive) at `y` within each row, split at rows.
 void block(Drawing& d, int first, int last, float y, float h, Rgba fill, const std::string& css, const std::string& label = "") {
     for (int b = first; b <= last;) {
-        int row = (b - 1) / kOverviewBeatsPerRow, row_end = std::min(last, (row + 1) * kOverviewBeatsPerRow);
-        float x0 = kLeft + float((b - 1) % kOverviewBeatsPerRow) * kBeatW, x1 = x0 + float(row_end - b + 1) * kBeatW;
+        int row = b / kOverviewBeatsPerRow, row_end = std::min(last, (row + 1) * kOverviewBeatsPerRow - 1);
+        float x0 = kLeft + float(b % kOverviewBeatsPerRow) * kBeatW, x1 = x0 + float(row_end - b + 1) * kBeatW;
         float top = row_top(row) + y;
         d.polygon({{x0, top}, {x1, top}, {x1, top + h}, {x0, top + h}}, fill, {255, 255, 255, 255}, 0.5f, css);
         if (!label.empty() && x1 - x0 > 8.0f * float(label.size()) + 6) d.text({x0 + 3, top + h - 4}, label, kInk);
@@ -90,8 +90,8 @@ Drawing overview_drawing(const DancePlan& plan, const std::vector<Section>& sect
     for (int row = 0; row < rows; ++row)
         d.text({6, row_top(row) + kSectionH + kLaneH - 3}, std::to_string(row * kOverviewBeatsPerRow + 1), kInk, 13, false, "row");
     for (size_t i = 0; i < sections.size(); ++i) {
-        int first = int(std::floor(sections[i].beat)) + 1;
-        int last = i + 1 < sections.size() ? int(std::floor(sections[i + 1].beat)) : beats;
+        int first = int(std::floor(sections[i].beat));
+        int last = i + 1 < sections.size() ? int(std::floor(sections[i + 1].beat)) - 1 : beats - 1;
         if (last < first) continue;
         Rgba grey = i % 2 ? Rgba{215, 215, 222, 255} : Rgba{235, 235, 240, 255};
         block(d, first, last, 0, kSectionH - 2, grey, "section", sections[i].name);

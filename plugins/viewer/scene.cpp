@@ -91,11 +91,11 @@ Hud hud_at(const Couple& c, double t) {
     if (const PlanBeat* b = beat_at(c, t)) {
         char buf[32];
         if (b->leader) {
-            std::snprintf(buf, sizeof buf, " (%d)", b->leader->beat_in_move + 1);
+            std::snprintf(buf, sizeof buf, " (%d)", move_beat(*b->leader));
             h.leader_move = b->leader->move + buf;
         }
         if (b->partner) {
-            std::snprintf(buf, sizeof buf, " (%d)", b->partner->beat_in_move + 1);
+            std::snprintf(buf, sizeof buf, " (%d)", move_beat(*b->partner));
             h.partner_move = b->partner->move + buf;
         }
     }

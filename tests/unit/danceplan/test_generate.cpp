@@ -127,7 +127,7 @@ TEST_CASE("times, tempo, seed and song come from the song") {
     CHECK(*p.beats[11].time == 5.5);
 }
 
-TEST_CASE("regenerate_from keeps whole moves before the beat and generates the rest") {
+TEST_CASE("regenerate_from_song_beat keeps whole moves before the beat and generates the rest") {
     Rules r = salsa_rules();
     MoveSet m = salsa_moves();
     Song song = steady_song(180, 500);
@@ -135,14 +135,17 @@ TEST_CASE("regenerate_from keeps whole moves before the beat and generates the r
     o.seed = 5;
     DancePlan p = generate(song, r, m, o);
     o.seed = 6;
-    DancePlan q = regenerate_from(p, 100, song, r, m, o);  // beat 100 is inside the move of beats 97..104
+    DancePlan q = regenerate_from_song_beat(p, 99, song, r, m, o);  // song beat 99 is inside the move of song beats 96..103
     for (int i = 0; i < 96; ++i) REQUIRE(q.beats[size_t(i)] == p.beats[size_t(i)]);
     check_plan_properties(q, r, m, 500);
     CHECK(ends_with_ending(q, r));
     CHECK(q != p);
     CHECK(*q.seed == 6);
-    // From beat 1 it is a fresh plan with the new seed.
-    CHECK(save_plan(regenerate_from(p, 1, song, r, m, o)) == save_plan(generate(song, r, m, o)));
+    // Cut at that move's own first beat, it is the same cut (a beat earlier would be the move before).
+    CHECK(save_plan(regenerate_from_song_beat(p, 96, song, r, m, o)) == save_plan(q));
+    CHECK(save_plan(regenerate_from_song_beat(p, 95, song, r, m, o)) != save_plan(q));
+    // From the first beat it is a fresh plan with the new seed.
+    CHECK(save_plan(regenerate_from_song_beat(p, 0, song, r, m, o)) == save_plan(generate(song, r, m, o)));
 }
 
 TEST_CASE("generation refuses rules with errors and lists them all") {
