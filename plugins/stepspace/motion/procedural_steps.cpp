@@ -66,18 +66,25 @@ constexpr double kChestCounter = 0.5;
 constexpr double kTiltForward = 3.5 * kDeg, kTiltSide = 4 * kDeg, kLean = 3 * kDeg;
 // Heel-toe roll: CMU ankle->toe pitch amplitude 20.7 deg. The model rolls only while the foot
 // is in the air (planted feet stay flat: the known contacts, and the synthesis's leg plant holds
-// a planted foot at one orientation), a third of the frames a real foot rolls in: so its toe-off
-// (heel up, the toes bent and flat) peaks as in walking (45 deg) for the amplitude measured on
-// the main job's duets to come out near the real one (10 deg: short of it). No heel strike (toe
-// up) before the landing: a foot that flattens in the last frames of a swing slaps its toe down
-// at touch-down (the main job measured 62 / 91 cm/s vertical / horizontal with a 14 deg heel
-// strike, 52 / 84 without, seeds 3, 7, 11; CMU 12.6 / 24.5); a real heel strike flattens after
-// the touch-down, which a foot held flat while planted cannot do. (A longer toe-off, 40 deg
-// over 70 % of the swing, gives 11.3 deg and 53 / 66 cm/s, but more acceleration spikes at the
-// knees and a higher FID_k.)
-constexpr double kToeOff = 45 * kDeg, kToeOffShare = 0.55;
+// a planted foot at one orientation). The toe-off (heel up, the toes bent and flat) takes the
+// ankle's rise at first and hands it to the ball by kToeOffShare (toe_off_pitch), at most
+// kToeOff; in a half-beat swing with a 5 cm rise it peaks near 20 deg. The old toe-off, 45 deg
+// on top of the swing arc, lifted the ankle 10 cm in 0.07 s: the main job measured a roll of 8.5
+// deg but knees over twice the real p99 acceleration after every lift-off (17.9 % spike frames,
+// seed 7); now 4.3 deg and 12.8 %. No heel strike (toe up) before the landing: a foot that
+// flattens in the last frames of a swing slaps its toe down at touch-down; a real heel strike
+// flattens after the touch-down, which a foot held flat while planted cannot do.
+constexpr double kToeOff = 45 * kDeg, kToeOffHold = 0.2, kToeOffShare = 0.6;
 // Feet touch down still moving down a little: CMU landing speed, vertical median 12.6 cm/s.
 constexpr double kLandingSpeed = 12.6;
+// Feet glide in: CMU landing speed, horizontal median 24.5 cm/s over the 3 frames before the
+// touch-down. The swing covers its distance by kTravelShare of the swing and glides the rest
+// at kGlideSpeed (above the 15 cm/s under which a foot near the floor counts as planted, so the
+// touch-down is the model's, not the end of the fast travel); the lift arc is over by kArcShare,
+// after which the foot only settles at kLandingSpeed. (The old swing eased in over the whole
+// swing: the main job measured 54-55 / 62-67 cm/s vertical / horizontal, now 25-26 / 36-37,
+// seeds 3, 7, 11; the clips made at 60 fps measure 7 / 25 on their own.)
+constexpr double kGlideSpeed = 22, kTravelShare = 0.65, kArcShare = 0.75;
 // Elbows: CMU median 98 deg (never locked straight); a bend of 80 deg leaves 100 deg.
 constexpr double kElbowBend = 80 * kDeg, kElbowSwing = 12 * kDeg;
 // Free arms: CMU wrist speed relative to the chest, median 58 cm/s.
@@ -131,19 +138,29 @@ double per_beat(const Style& st, int channel, double beats, double spread) {
     return 1 + spread * (a + smoothstep(beats - b) * (c - a));
 }
 
-// The swing of one foot, u in [0, 1] from lift-off to touch-down.
-// Horizontal progress: starts gently (the heel peels off first) and eases in over a long tail,
-// so the foot slows down before it lands (CMU: 13 cm/s vertically over the last 3 frames).
-double swing_progress(double u) {
-    const double v = std::clamp((u - 0.1) / 0.9, 0.0, 1.0);
-    const double r = 1 - v;
-    return 1 - r * r * r * r * (1 + 4 * v);
-}
-// Height above the ground (share of the lift): rises from 0 and settles slowly (double zero at
-// touch-down), the peak at 40 % of the swing.
-double swing_height(double u) {
+// The swing of one foot, u in [0, 1] from lift-off to touch-down: the share of the way covered.
+// A fast travel that eases out by kTravelShare (a quartic ease-out: it leaves quickly and slows
+// down over a long tail), plus a glide whose speed rises smoothly from 0 at lift-off and stays
+// at kGlideSpeed to the touch-down. `travel` is how far the foot's farthest point moves (cm),
+// `seconds` the swing's duration.
+double swing_progress(double u, double travel, double seconds) {
     u = std::clamp(u, 0.0, 1.0);
-    return u * u * (1 - u) * (1 - u) * (1 - u) / (0.16 * 0.216);
+    // The glide: speed smoothstep(u / ramp), so its integral is ramp (s^3 - s^4 / 2) on the ramp.
+    constexpr double ramp = 0.3, ramp_area = 0.5 * ramp;
+    const double s = std::min(u / ramp, 1.0);
+    const double glide = (u < ramp ? ramp * (s * s * s - 0.5 * s * s * s * s) : u - ramp_area) / (1 - ramp_area);
+    const double share = std::clamp(figure::kGlideSpeed * seconds / ((1 - ramp_area) * std::max(travel, 1e-9)), 0.0, 0.5);
+    const double v = std::min(u / figure::kTravelShare, 1.0), r = 1 - v;
+    return (1 - share) * (1 - r * r * r * r * (1 + 4 * v)) + share * glide;
+}
+// The ankle's rise above its standing height (share of the lift): one smooth hump, over by
+// kArcShare of the swing. The heel's toe-off and the ball's lift share it (toe_off_pitch), so the
+// ankle, and with it the knee, follows one gentle path instead of a toe-off spike on top of an
+// arc (the old model's ankle rose 10 cm in 0.07 s: knees over twice the real p99 acceleration).
+double swing_height(double u) {
+    u = std::clamp(u / figure::kArcShare, 0.0, 1.0);
+    const double s = std::sin(M_PI * u);
+    return s * s;
 }
 // Height (cm) of a last, slow descent onto the floor: a real foot does not hover to a stop but
 // still comes down at about 13 cm/s (CMU landing speed, vertical median 12.6 cm/s) when it lands,
@@ -153,18 +170,23 @@ double landing_descent(double u, double swing_seconds) {
     u = std::clamp(u, 0.0, 1.0);
     return figure::kLandingSpeed * swing_seconds * u * u * (1 - u);
 }
-// Foot pitch (positive: toe down, heel up): the toe-off, over the first kToeOffShare of the
-// swing, then flat for the landing.
-double swing_pitch(double u) {
-    if (u <= 0 || u >= figure::kToeOffShare) return 0;
-    return figure::kToeOff * std::pow(std::sin(M_PI * u / figure::kToeOffShare), 2);
-}
 // How far the ankle must rise for a pitched foot to keep its sole above the floor: the ball
 // (under the toe joint) for toe-off, the heel for heel strike.
 double sole_raise(double pitch) {
     const glm::dquat q = glm::angleAxis(pitch, glm::dvec3(1, 0, 0));
     const glm::dvec3 heel(0, -kAnkleHeight, -3), ball(0, -kAnkleHeight, 12);
     return std::max(0.0, -std::min((q * heel).y, (q * ball).y) - kAnkleHeight);
+}
+// Foot pitch (positive: toe down, heel up): the toe-off. Of the ankle's rise `rise` (cm), the
+// heel takes all at first (the ball stays low, the foot pitches over it), less and less from
+// kToeOffHold of the swing, none from kToeOffShare on (the ball lifts instead): the foot is flat
+// before it glides in, so the landing does not slap the toe down.
+double toe_off_pitch(double u, double rise) {
+    const double heel = rise * (1 - smoothstep((u - figure::kToeOffHold) / (figure::kToeOffShare - figure::kToeOffHold)));
+    double lo = 0, hi = figure::kToeOff;  // sole_raise grows with the pitch up to kToeOff
+    if (sole_raise(hi) <= heel) return hi;
+    for (int i = 0; i < 40; ++i) (sole_raise(0.5 * (lo + hi)) < heel ? lo : hi) = 0.5 * (lo + hi);
+    return 0.5 * (lo + hi);
 }
 
 struct FootState {
@@ -230,11 +252,15 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
             if (e < events.size() && events[e].lift < t - 1e-9) {  // in the air
                 const Event& ev = events[e];
                 const double u = (t - ev.lift) / (ev.touch - ev.lift);
-                const double sh = swing_progress(u);
+                // The farthest point of the foot (its toe, about 15 cm ahead of the ankle) moves
+                // with the turn as well as with the step.
+                const double travel = std::hypot(ev.to.x - ev.from.x, ev.to.z - ev.from.z) + 15 * std::abs(wrap_angle(ev.to.yaw - ev.from.yaw));
+                const double sh = swing_progress(u, travel, ev.touch - ev.lift);
                 foot_at[s][size_t(f)] = {ev.from.x + sh * (ev.to.x - ev.from.x), ev.from.z + sh * (ev.to.z - ev.from.z),
                                          wrap_angle(ev.from.yaw + sh * wrap_angle(ev.to.yaw - ev.from.yaw))};
-                foot_pitch[s][size_t(f)] = swing_pitch(u);
-                foot_lift[s][size_t(f)] = o.lift * swing_height(u) + landing_descent(u, ev.touch - ev.lift) + sole_raise(foot_pitch[s][size_t(f)]);
+                const double rise = o.lift * swing_height(u);
+                foot_pitch[s][size_t(f)] = toe_off_pitch(u, rise);
+                foot_lift[s][size_t(f)] = rise + landing_descent(u, ev.touch - ev.lift);
                 planted[s][size_t(f)] = 0;
             }
         }

@@ -6,8 +6,9 @@
 // (procedural_steps.cpp, namespace figure): the weight follows the stepping foot with a lag, the
 // knees give the hips a down-up of about 2 cm on every beat (two-bone leg IK, duet/two_bone.h),
 // Cuban hip motion (lateral shift, roll and yaw against the feet), a chest that counter-rotates
-// and tilts, a heel-toe roll (toe-off with the toes bent, then a flat landing), a low swing arc that
-// slows down before it lands, and free arms bent at the elbow that swing against the feet. A
+// and tilts, a heel-toe roll (toe-off with the toes bent, then a flat landing), a low swing whose
+// ankle rises and falls in one smooth hump and that glides in, slow horizontally and vertically,
+// over the last third before it lands, and free arms bent at the elbow that swing against the feet. A
 // style seed varies the amplitudes per dancer and per beat. Because the model places the
 // feet, the true contacts are known (the foot is flat wherever it is planted).
 #pragma once
@@ -31,7 +32,9 @@ struct ProceduralOptions {
     double beat = 0.35;        // seconds per beat (touch-downs fall on the beats)
     double swing = 0.5;        // fraction of a beat spent in the air
     double fps = 30;
-    double lift = 5.5;         // cm the swinging foot rises at most (CMU salsa swing peak 5-6 cm)
+    // cm the swinging foot's ankle rises at most, shared by the heel's toe-off and the ball's lift
+    // (CMU salsa swing peak 5-6 cm; 5, not more, for the knees' acceleration in a half-beat swing)
+    double lift = 5.0;
     int lead_in_beats = 1;     // standing still before the first step
     int lead_out_beats = 1;
     uint64_t style_seed = 1;   // the dancer's styling and per-beat variation; same seed, same clip

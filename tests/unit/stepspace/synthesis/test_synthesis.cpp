@@ -223,12 +223,14 @@ TEST_CASE("naturalness of a built-in duet against the CMU couples" * doctest::te
         CHECK(f.trunk_tilt_forward_deg >= 2);  // CMU 3.9 deg
         CHECK(f.trunk_tilt_side_deg >= 2);     // CMU 4.2 deg
         // Not yet: today's figures with a margin (goals: landing <= 25 / 35 cm/s, roll >= 12 deg,
-        // spikes <= 2 %; measured 57-63 / 77-90 cm/s, 8.5-9.0 deg, 16-19 %). The roll was 10.3 deg
-        // until the leg plant's swing correction came to follow the foot's path (every touch-down
-        // on its beat again): that trade is deliberate, the margin below holds it there.
-        CHECK(f.landing_vertical_cm_s <= 70);
-        CHECK(f.landing_horizontal_cm_s <= 100);
-        CHECK(f.foot_pitch_amp_deg >= 8);
-        CHECK(f.accel_spike_fraction <= 0.25);
+        // spikes <= 2 %; the main job measured 25-26 / 36-37 cm/s, 4.2-4.3 deg, 11-13 % for seeds
+        // 3, 7, 11). The built-in swing now glides in (procedural_steps.cpp): landing was 54-55 /
+        // 62-67 cm/s and spikes 17-18 %. The roll was 8.5 deg before that: the old 45 deg toe-off
+        // lifted the ankle 10 cm in 0.07 s, the knees' spike after lift-off; the new toe-off shares
+        // one smooth ankle rise with the ball's lift. That trade is deliberate, the margin holds it.
+        CHECK(f.landing_vertical_cm_s <= 35);
+        CHECK(f.landing_horizontal_cm_s <= 45);
+        CHECK(f.foot_pitch_amp_deg >= 3.5);
+        CHECK(f.accel_spike_fraction <= 0.16);
     }
 }
