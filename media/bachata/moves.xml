@@ -78,14 +78,20 @@
 </Step>
 </Move>
 <Move Type="Turn" SizeX="20" SizeZ="20" Beats="8">
-<Step Foot="0" DirX="0" DirZ="-1" Rot="-120" Beat="1">
-<Override X="0" Z="20" />
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-70" Beat="1">
+<Override X="9.4" Z="13.4" />
 </Step>
-<Step Foot="1" DirX="1" DirZ="-1" Rot="-120" Beat="2">
-<Override X="17.3" Z="10" />
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-70" Beat="1.5">
+<Override X="9.4" Z="13.4" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="1" Rot="-120" Beat="3">
-<Override X="17.3" Z="10" />
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-70" Beat="2">
+<Override X="9.4" Z="13.4" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-70" Beat="2.5">
+<Override X="9.4" Z="13.4" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-80" Beat="3">
+<Override X="9.9" Z="11.7" />
 </Step>
 <Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="4">
 <Override X="0" Z="20" />
@@ -213,14 +219,20 @@
 </Step>
 </Move>
 <Move Type="Turn_P" SizeX="20" SizeZ="20" Beats="8">
-<Step Foot="1" DirX="0" DirZ="1" Rot="120" Beat="1">
-<Override X="0" Z="20" />
+<Step Foot="1" DirX="1" DirZ="1" Rot="70" Beat="1">
+<Override X="9.4" Z="13.4" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="1" Rot="120" Beat="2">
-<Override X="17.3" Z="10" />
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="70" Beat="1.5">
+<Override X="9.4" Z="13.4" />
 </Step>
-<Step Foot="1" DirX="1" DirZ="-1" Rot="120" Beat="3">
-<Override X="17.3" Z="10" />
+<Step Foot="1" DirX="1" DirZ="1" Rot="70" Beat="2">
+<Override X="9.4" Z="13.4" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="70" Beat="2.5">
+<Override X="9.4" Z="13.4" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="80" Beat="3">
+<Override X="9.9" Z="11.7" />
 </Step>
 <Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="4">
 <Override X="0" Z="20" />
@@ -244,14 +256,20 @@
 </Step>
 </Move>
 <Move Type="UnderarmTurn_P" SizeX="20" SizeZ="20" Beats="8">
-<Step Foot="1" DirX="0" DirZ="1" Rot="120" Beat="1">
-<Override X="0" Z="20" />
+<Step Foot="1" DirX="1" DirZ="1" Rot="70" Beat="1">
+<Override X="9.4" Z="13.4" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="1" Rot="120" Beat="2">
-<Override X="17.3" Z="10" />
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="70" Beat="1.5">
+<Override X="9.4" Z="13.4" />
 </Step>
-<Step Foot="1" DirX="1" DirZ="-1" Rot="120" Beat="3">
-<Override X="17.3" Z="10" />
+<Step Foot="1" DirX="1" DirZ="1" Rot="70" Beat="2">
+<Override X="9.4" Z="13.4" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="70" Beat="2.5">
+<Override X="9.4" Z="13.4" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="80" Beat="3">
+<Override X="9.9" Z="11.7" />
 </Step>
 <Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="4">
 <Override X="0" Z="20" />

@@ -138,14 +138,20 @@
 </Step>
 </Move>
 <Move Type="SpotTurn" SizeX="20" SizeZ="20" Beats="8">
-<Step Foot="0" DirX="0" DirZ="-1" Rot="-120" Beat="1">
-<Override X="0" Z="20" />
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-70" Beat="1">
+<Override X="9.4" Z="13.4" />
 </Step>
-<Step Foot="1" DirX="1" DirZ="-1" Rot="-120" Beat="2">
-<Override X="17.3" Z="10" />
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-70" Beat="1.5">
+<Override X="9.4" Z="13.4" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="1" Rot="-120" Beat="3">
-<Override X="30.3" Z="17.5" />
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-70" Beat="2">
+<Override X="9.4" Z="13.4" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-70" Beat="2.5">
+<Override X="5.9" Z="19.5" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-80" Beat="3">
+<Override X="17.7" Z="13.1" />
 </Step>
 <Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="3.5">
 <Override X="0" Z="20" />
@@ -305,14 +311,20 @@
 </Step>
 </Move>
 <Move Type="SpotTurn_P" SizeX="20" SizeZ="20" Beats="8">
-<Step Foot="1" DirX="0" DirZ="1" Rot="120" Beat="1">
-<Override X="0" Z="20" />
+<Step Foot="1" DirX="1" DirZ="1" Rot="70" Beat="1">
+<Override X="9.4" Z="13.4" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="1" Rot="120" Beat="2">
-<Override X="17.3" Z="10" />
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="70" Beat="1.5">
+<Override X="9.4" Z="13.4" />
 </Step>
-<Step Foot="1" DirX="1" DirZ="-1" Rot="120" Beat="3">
-<Override X="30.3" Z="17.5" />
+<Step Foot="1" DirX="1" DirZ="1" Rot="70" Beat="2">
+<Override X="9.4" Z="13.4" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="70" Beat="2.5">
+<Override X="5.9" Z="19.5" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="80" Beat="3">
+<Override X="17.7" Z="13.1" />
 </Step>
 <Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="3.5">
 <Override X="0" Z="20" />

@@ -76,17 +76,23 @@
 </Step>
 </Move>
 <Move Type="Turn" SizeX="20" SizeZ="20" Beats="8">
-<Step Foot="0" DirX="0" DirZ="-1" Rot="-90" Beat="1">
-<Override X="0" Z="20" />
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-60" Beat="1">
+<Override X="8.7" Z="15" />
 </Step>
-<Step Foot="1" DirX="1" DirZ="0" Rot="-90" Beat="2">
-<Override X="20" Z="0" />
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-60" Beat="1.5">
+<Override X="8.7" Z="15" />
 </Step>
-<Step Foot="0" DirX="0" DirZ="1" Rot="-90" Beat="3">
-<Override X="0" Z="20" />
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-60" Beat="2">
+<Override X="8.7" Z="15" />
 </Step>
-<Step Foot="1" DirX="-1" DirZ="0" Rot="-90" Beat="4">
-<Override X="20" Z="0" />
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-60" Beat="2.5">
+<Override X="8.7" Z="15" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-60" Beat="3">
+<Override X="8.7" Z="15" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-60" Beat="4">
+<Override X="8.7" Z="15" />
 <IK Hand="Both" Target="Opposite" />
 </Step>
 <Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="5">
@@ -211,17 +217,23 @@
 </Step>
 </Move>
 <Move Type="Turn_P" SizeX="20" SizeZ="20" Beats="8">
-<Step Foot="1" DirX="0" DirZ="1" Rot="90" Beat="1">
-<Override X="0" Z="20" />
+<Step Foot="1" DirX="1" DirZ="1" Rot="60" Beat="1">
+<Override X="8.7" Z="15" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="0" Rot="90" Beat="2">
-<Override X="20" Z="0" />
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="60" Beat="1.5">
+<Override X="8.7" Z="15" />
 </Step>
-<Step Foot="1" DirX="0" DirZ="-1" Rot="90" Beat="3">
-<Override X="0" Z="20" />
+<Step Foot="1" DirX="1" DirZ="1" Rot="60" Beat="2">
+<Override X="8.7" Z="15" />
 </Step>
-<Step Foot="0" DirX="-1" DirZ="0" Rot="90" Beat="4">
-<Override X="20" Z="0" />
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="60" Beat="2.5">
+<Override X="8.7" Z="15" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="60" Beat="3">
+<Override X="8.7" Z="15" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="60" Beat="4">
+<Override X="8.7" Z="15" />
 <IK Hand="Both" Target="Opposite" />
 </Step>
 <Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="5">
@@ -242,17 +254,23 @@
 </Step>
 </Move>
 <Move Type="UnderarmTurn_P" SizeX="20" SizeZ="20" Beats="8">
-<Step Foot="1" DirX="0" DirZ="1" Rot="90" Beat="1">
-<Override X="0" Z="20" />
+<Step Foot="1" DirX="1" DirZ="1" Rot="60" Beat="1">
+<Override X="8.7" Z="15" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="0" Rot="90" Beat="2">
-<Override X="20" Z="0" />
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="60" Beat="1.5">
+<Override X="8.7" Z="15" />
 </Step>
-<Step Foot="1" DirX="0" DirZ="-1" Rot="90" Beat="3">
-<Override X="0" Z="20" />
+<Step Foot="1" DirX="1" DirZ="1" Rot="60" Beat="2">
+<Override X="8.7" Z="15" />
 </Step>
-<Step Foot="0" DirX="-1" DirZ="0" Rot="90" Beat="4">
-<Override X="20" Z="0" />
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="60" Beat="2.5">
+<Override X="8.7" Z="15" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="60" Beat="3">
+<Override X="8.7" Z="15" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="60" Beat="4">
+<Override X="8.7" Z="15" />
 <IK Hand="Both" Target="Opposite" />
 </Step>
 <Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="5">

@@ -11,15 +11,20 @@
     and (1,1)) put the weight-change step on the wrong side of the foot that just turned 90
     degrees, so each Cumbia travelled 140 cm backwards. With the signs flipped ((-1,1) and
     (-1,-1); Cumbia_P mirrored) the replace step lands where that foot stood.
-  - TurnRight beat 5: Rot="0" -> "-2". Its two Rot="-179" steps (beats 2-3) turn 358 degrees; the
-    -2 on the next step makes it the full turn it names (lint: "ends at -358, not -360 degrees").
-  TurnRight_P is kept as printed but no rule matches it: its -179, -179 on 6-7 leave her right
-  foot turned 179 degrees from her left at the end of the move, and no step is left to close it.
+  - TurnRight's spin: as printed, two Rot="-179" steps on 2-3 turned 358 degrees, the left foot all
+    of it in one step (the footplans would turn it 2 degrees the other way) and the move ended at
+    -358. Here it is the spin of the other turns below: 1-and-2-and-3, each foot turning 150 degrees
+    at most a step, ending at -360. TurnRight_P (no rule matches it) spins the same way on 5-and-6-and-7.
+
+  A spin of 360 degrees over one count of three is several steps, on the beats and the "and"s
+  between them, each turning its foot at most 150 degrees (lint refuses more than 180: the
+  footplans place a foot by its wrapped turn, so 270 in one step would be danced as 90 the other way).
 
   The other moves: each step's X, Z, Rot are where the foot lands relative to the support foot
   (docs/formats.md); a turn's steps add up to whole turns (360 for a spin, 180 for a place
   change: the cross-body lead, enchufla and dile que no end with the partners in each other's
-  place, the next one brings them back). Hands: <IK> on the partner's steps (her hand joins his
+  place, all three at the same spot, his stance centre 20 cm forward and 40 cm to his left, so
+  that any next one brings them back). Hands: <IK> on the partner's steps (her hand joins his
   facing one): Grip="cup" for a turn led by his left hand, "closed" for the closed hold.
 -->
 <MoveDetails>
@@ -125,19 +130,31 @@
 </Step>
 </Move>
 <Move Type="TurnRight" SizeX="20" SizeZ="20" Beats="8">
-<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="1">
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-60" Beat="1">
+<Override X="15" Z="20" />
 </Step>
-<Step Foot="1" DirX="-1" DirZ="1" Rot="-179" Beat="2">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-70" Beat="1.5">
+<Override X="3.2" Z="12.8" />
 </Step>
-<Step Foot="0" DirX="0" DirZ="1" Rot="-179" Beat="3">
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-80" Beat="2">
+<Override X="9.8" Z="11.7" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-70" Beat="2.5">
+<Override X="9.4" Z="13.4" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-80" Beat="3">
+<Override X="9" Z="16.6" />
 </Step>
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="4">
 </Step>
-<Step Foot="1" DirX="-1" DirZ="1" Rot="-2" Beat="5">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="5">
+<Override X="20" Z="20" />
 </Step>
 <Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="6">
+<Override X="15" Z="20" />
 </Step>
 <Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
 </Step>
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
 </Step>
@@ -316,20 +333,28 @@
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
 </Step>
 </Move>
-<!-- leader's hook turn: 1 L forward, 2 R replace, 3 L turning a quarter right; 5 R, 6 L hooks behind, spinning a full turn clockwise, 7 R close; hands free -->
+<!-- leader's hook turn: 1 L forward, 2 R replace, 3 L turning a quarter right; 5 R, and L hooks behind, 6 R, and L: the spin a full turn clockwise travelling back to his place, 7 R close; hands free -->
 <Move Type="HookTurn" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="1">
+<Override X="20" Z="20" />
 </Step>
 <Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="2">
+<Override X="20" Z="20" />
 </Step>
 <Step Foot="0" DirX="1" DirZ="-1" Rot="-90" Beat="3">
 <Override X="18" Z="18" />
 </Step>
-<Step Foot="1" DirX="-1" DirZ="1" Rot="-135" Beat="5">
-<Override X="7.1" Z="2.9" />
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-50" Beat="5">
+<Override X="5.7" Z="18.4" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="-1" Rot="-135" Beat="6">
-<Override X="7.1" Z="14.3" />
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-85" Beat="5.5">
+<Override X="12.8" Z="11.1" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-35" Beat="6">
+<Override X="5.8" Z="15.3" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-100" Beat="6.5">
+<Override X="8.3" Z="10.6" />
 </Step>
 <Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
 <Override X="0" Z="20" />
@@ -337,7 +362,8 @@
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
 </Step>
 </Move>
-<!-- enchufla: 1 L forward, 2 R replace, 3 L forward across to his right, turning right; 5 R past her left shoulder, 6 L a half turn right, 7 R close: they change places -->
+<!-- enchufla: 1 L forward, 2 R replace, 3 L out to his left, turning right; 5 R, 6 L a half turn right, 7 R close: they change places,
+     he ending where the cross-body lead leaves him (so that any place change after it brings them back) -->
 <Move Type="Enchufla" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="1">
 <Override X="15" Z="20" />
@@ -345,13 +371,14 @@
 <Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="2">
 <Override X="15" Z="20" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="1" Rot="-45" Beat="3">
-<Override X="25" Z="10" />
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-60" Beat="3">
+<Override X="13.7" Z="40" />
 </Step>
-<Step Foot="1" DirX="1" DirZ="-1" Rot="-45" Beat="5">
-<Override X="24.7" Z="10.6" />
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-60" Beat="5">
+<Override X="19.2" Z="3.2" />
 </Step>
-<Step Foot="0" DirX="-1" DirZ="-1" Rot="-90" Beat="6">
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-60" Beat="6">
+<Override X="3.7" Z="23.7" />
 </Step>
 <Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
 <Override X="0" Z="20" />
@@ -557,18 +584,30 @@
 </Move>
 <Move Type="TurnRight_P" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
+<Override X="20" Z="20" />
 </Step>
 <Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="2">
+<Override X="20" Z="20" />
 </Step>
-<Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="3">
+<Step Foot="1" DirX="0" DirZ="1" Rot="-40" Beat="3">
+<Override X="0" Z="20" />
 </Step>
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="4">
 </Step>
-<Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="5">
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-40" Beat="5">
+<Override X="2.5" Z="28.2" />
 </Step>
-<Step Foot="1" DirX="-1" DirZ="1" Rot="-179" Beat="6">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-120" Beat="5.5">
+<Override X="0.6" Z="6.6" />
 </Step>
-<Step Foot="0" DirX="0" DirZ="1" Rot="-179" Beat="7">
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-30" Beat="6">
+<Override X="9.7" Z="20.4" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="-1" Rot="-130" Beat="6.5">
+<Override X="4.5" Z="0.3" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20.1" />
 </Step>
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
 </Step>
@@ -720,101 +759,147 @@
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 </Move>
-<!-- right turn: 1 R back, 2 L replace, 3 R forward turning a quarter right (prep); 5 L, 6 R spin on the spot a full turn clockwise, 7 L close -->
+<!-- right turn: 1 R back, 2 L replace, 3 R forward turning a quarter right (prep); 5 L, and R, 6 L, and R: the spin on the spot a full turn clockwise, 7 L close, her hand in his until the next move -->
 <Move Type="PartnerRightTurn_P" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
+<Override X="20" Z="20" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="2">
+<Override X="20" Z="20" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="1" DirX="-1" DirZ="1" Rot="-90" Beat="3">
 <Override X="10" Z="10" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="-1" Rot="-135" Beat="5">
-<Override X="7.1" Z="2.9" />
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-50" Beat="5">
+<Override X="7.7" Z="16.4" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="1" DirX="-1" DirZ="1" Rot="-135" Beat="6">
-<Override X="7.1" Z="3" />
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-85" Beat="5.5">
+<Override X="10" Z="10.9" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-35" Beat="6">
+<Override X="5.7" Z="18.2" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-100" Beat="6.5">
+<Override X="9.8" Z="8.3" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
 <Override X="0" Z="20" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 </Move>
-<!-- hook turn: as the right turn, but on 6 the right foot hooks behind the left and she spins on both balls, 7 L close -->
+<!-- hook turn: as the right turn, but on the and of 5 the right foot hooks close behind the left and she spins on both balls, 7 L close, her hand in his until the next move -->
 <Move Type="HookTurn_P" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
+<Override X="20" Z="20" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="2">
+<Override X="20" Z="20" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="1" DirX="-1" DirZ="1" Rot="-90" Beat="3">
 <Override X="2" Z="18" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="-1" Rot="-135" Beat="5">
-<Override X="7.1" Z="2.9" />
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="-50" Beat="5">
+<Override X="0.3" Z="8.4" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="1" DirX="1" DirZ="1" Rot="-135" Beat="6">
-<Override X="4.2" Z="3" />
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-85" Beat="5.5">
+<Override X="5" Z="10.4" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="0" DirX="-1" DirZ="-1" Rot="0" Beat="7">
-<Override X="0.1" Z="20" />
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-35" Beat="6">
+<Override X="5.8" Z="13.2" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-100" Beat="6.5">
+<Override X="9.8" Z="8.3" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 </Move>
-<!-- left turn: 1 R back, 2 L replace, 3 R forward turning a quarter left; 5 L, 6 R a full turn counter-clockwise, 7 L close -->
+<!-- left turn: 1 R back, 2 L replace, 3 R forward turning a quarter left; 5 L, and R, 6 L, and R: a full turn counter-clockwise, 7 L close, her hand in his until the next move -->
 <Move Type="PartnerLeftTurn_P" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
+<Override X="20" Z="20" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="2">
+<Override X="20" Z="20" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="1" DirX="1" DirZ="1" Rot="90" Beat="3">
 <Override X="10" Z="10" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="0" DirX="-1" DirZ="-1" Rot="135" Beat="5">
-<Override X="7.1" Z="2.9" />
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="50" Beat="5">
+<Override X="7.7" Z="16.4" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="1" DirX="1" DirZ="1" Rot="135" Beat="6">
-<Override X="7.1" Z="3" />
+<Step Foot="1" DirX="1" DirZ="1" Rot="85" Beat="5.5">
+<Override X="10" Z="10.9" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="35" Beat="6">
+<Override X="5.7" Z="18.2" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="100" Beat="6.5">
+<Override X="9.8" Z="8.3" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
 <Override X="0" Z="20" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
+<IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 </Move>
-<!-- inside turn: 1 R, 2 L, 3 R spin a full turn counter-clockwise on the spot; 5 L forward, 6 R replace, 7 L close, hands free after the turn -->
+<!-- inside turn: 1 R, and L, 2 R, and L, 3 R: a full turn counter-clockwise on the spot; 5 L forward (its last 60 degrees), 6 R replace, 7 L close, hands free after the turn -->
 <Move Type="InsideTurn_P" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="1" DirX="1" DirZ="1" Rot="90" Beat="1">
 <Override X="10" Z="10" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="0" DirX="-1" DirZ="-1" Rot="135" Beat="2">
-<Override X="7.1" Z="2.9" />
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="60" Beat="1.5">
+<Override X="8.7" Z="15" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="1" DirX="1" DirZ="1" Rot="135" Beat="3">
-<Override X="7.1" Z="3" />
+<Step Foot="1" DirX="1" DirZ="1" Rot="70" Beat="2">
+<Override X="9.4" Z="13.5" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="80" Beat="2.5">
+<Override X="9.8" Z="11.7" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="1" DirZ="1" Rot="60" Beat="3">
+<Override X="8.7" Z="15" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="5">
+<Override X="20" Z="20" />
 </Step>
 <Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="6">
+<Override X="20" Z="20" />
 </Step>
 <Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
 <Override X="0" Z="20" />
@@ -822,23 +907,33 @@
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
 </Step>
 </Move>
-<!-- outside turn: 1 R, 2 L, 3 R spin a full turn clockwise on the spot; 5 L forward, 6 R replace, 7 L close, hands free after the turn -->
+<!-- outside turn: 1 R, and L, 2 R, and L, 3 R: a full turn clockwise on the spot; 5 L forward (its last 60 degrees), 6 R replace, 7 L close, hands free after the turn -->
 <Move Type="OutsideTurn_P" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="1" DirX="-1" DirZ="1" Rot="-90" Beat="1">
 <Override X="10" Z="10" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="-1" Rot="-135" Beat="2">
-<Override X="7.1" Z="2.9" />
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-60" Beat="1.5">
+<Override X="8.7" Z="15" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="1" DirX="-1" DirZ="1" Rot="-135" Beat="3">
-<Override X="7.1" Z="3" />
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-70" Beat="2">
+<Override X="9.4" Z="13.5" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-80" Beat="2.5">
+<Override X="9.8" Z="11.7" />
+<IK Hand="Right" Target="Opposite" Grip="cup" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-60" Beat="3">
+<Override X="8.7" Z="15" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="5">
+<Override X="20" Z="20" />
 </Step>
 <Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="6">
+<Override X="20" Z="20" />
 </Step>
 <Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
 <Override X="0" Z="20" />
@@ -876,28 +971,30 @@
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 </Move>
-<!-- enchufla: 1 R back, 2 L replace, 3 R forward to her right, turning right; 5 L past him, his left hand over her head, 6 R a half turn right, 7 L close -->
+<!-- enchufla: 1 R back, 2 L replace, 3 R forward, turning right; 5 L past him, his left hand over her head, 6 R a half turn right, 7 L close: she ends where the cross-body lead leaves her -->
 <Move Type="Enchufla_P" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
+<Override X="20" Z="20" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="2">
+<Override X="20" Z="20" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="1" DirX="1" DirZ="1" Rot="-45" Beat="3">
-<Override X="25" Z="30" />
+<Override X="22.9" Z="12.1" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="-1" Rot="-45" Beat="5">
-<Override X="24.7" Z="10.6" />
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-65" Beat="5">
+<Override X="44.4" Z="42.6" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="1" DirX="-1" DirZ="-1" Rot="-90" Beat="6">
-<Override X="40" Z="20" />
+<Step Foot="1" DirX="1" DirZ="-1" Rot="-70" Beat="6">
+<Override X="12.9" Z="42.5" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
-<Override X="0" Z="20" />
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="0" Beat="7">
+<Override X="0.1" Z="20" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">

@@ -3,18 +3,26 @@
   duet's salsa rules (LA style on1, media/salsa/moves.xml). The thesis' appendix 9 rules
   (../shared/fixtures/seed/rules.xml) had six moves and one combination a part; this graph joins
   the nineteen leader moves the way a class teaches them to be led: basics (Mambo, the side basic
-  Rumba, the back basic Cumbia, the closed basic) lead to the open break and the cross-body lead;
-  from those come the turns, the copa and the place changes; the shines (suzie q, cross-over,
-  pasito, diagonal) follow each other with the hands free and go back to the basic. Each
-  combination is a 32-count phrase (four 8-count moves): basics to open (Intro), a first turn or
-  place change (Beginning), turn patterns, shines and the Cuban figures (Middle), a finish.
+  Rumba, the back basic Cumbia, the closed basic) lead to the open break, the cross-body lead and
+  a first turn; from those come the turns, the copa and the place changes; the shines (suzie q,
+  cross-over, pasito, diagonal) follow each other with the hands free and go back to a basic.
+  Each move has five to nine ways on and is reached from about as many, so that an independent
+  move is seldom the same few: on the default song no move takes more than 30 % of a plan and at
+  least ten different ones appear in nearly every plan (tests/lua/danceplan_salsa_repertoire.lua).
+  The time groups are the salsa song's sections (media/songs/make_salsa.lua writes them as markers):
+  basics to open (Intro), first turns, the place changes and back, the Cuban figures (Verse), turn
+  patterns, the copa, spins and shines (Montuno), a finish (Ending). Each combination is a 32-count
+  phrase (four 8-count moves). Every place change ends at the same spot (the cross-body lead's), so
+  the next one brings the couple back; of the two endings, Finish changes places once and
+  FinishInPlace not at all, and the generator closes with the one that leaves the couple where it
+  started.
   Where the partner has a choice (her hook turn for a right turn, her own shine while he shines
   or turns) a move lists several Matches. The thesis pairs Pasito with Pasito_P; both step forward
   on every beat and their legs meet, so here she dances another shine to his Pasito.
 -->
 <DanceRules Tempo="150-220" Meter="4/4">
 <MoveGraph Nodes="19">
-<Move Type="Mambo" Active="True" IK="On" Edges="13" Matches="2">
+<Move Type="Mambo" Active="True" IK="On" Edges="9" Matches="2">
 <Edges>
 <Edge Type="Rumba" />
 <Edge Type="Cumbia" />
@@ -22,26 +30,23 @@
 <Edge Type="OpenBreak" />
 <Edge Type="CrossBodyLead" />
 <Edge Type="PartnerRightTurn" />
-<Edge Type="PartnerLeftTurn" />
-<Edge Type="InsideTurn" />
 <Edge Type="TurnRight" />
 <Edge Type="SuzieQ" />
-<Edge Type="CrossOver" />
-<Edge Type="Pasito" />
-<Edge Type="Mambo" />
+<Edge Type="Diagonal" />
 </Edges>
 <Matches>
 <Match Type="Mambo_P" />
 <Match Type="FreeBasic_P" />
 </Matches>
 </Move>
-<Move Type="Rumba" Active="True" IK="On" Edges="6" Matches="2">
+<Move Type="Rumba" Active="True" IK="On" Edges="7" Matches="2">
 <Edges>
 <Edge Type="Cumbia" />
 <Edge Type="ClosedBasic" />
 <Edge Type="CrossBodyLead" />
 <Edge Type="OpenBreak" />
-<Edge Type="SuzieQ" />
+<Edge Type="Copa" />
+<Edge Type="TurnRight" />
 <Edge Type="Mambo" />
 </Edges>
 <Matches>
@@ -49,12 +54,13 @@
 <Match Type="RumbaFree_P" />
 </Matches>
 </Move>
-<Move Type="Cumbia" Active="True" IK="On" Edges="5" Matches="2">
+<Move Type="Cumbia" Active="True" IK="On" Edges="6" Matches="2">
 <Edges>
 <Edge Type="Rumba" />
 <Edge Type="ClosedBasic" />
 <Edge Type="OpenBreak" />
-<Edge Type="CrossBodyLead" />
+<Edge Type="Diagonal" />
+<Edge Type="PartnerRightTurn" />
 <Edge Type="Mambo" />
 </Edges>
 <Matches>
@@ -62,12 +68,13 @@
 <Match Type="CumbiaFree_P" />
 </Matches>
 </Move>
-<Move Type="Diagonal" Active="True" IK="On" Edges="4" Matches="1">
+<Move Type="Diagonal" Active="True" IK="On" Edges="5" Matches="1">
 <Edges>
 <Edge Type="SuzieQ" />
 <Edge Type="CrossOver" />
+<Edge Type="Pasito" />
 <Edge Type="Rumba" />
-<Edge Type="Mambo" />
+<Edge Type="TurnRight" />
 </Edges>
 <Matches>
 <Match Type="Diagonal_P" />
@@ -79,18 +86,20 @@
 <Edge Type="CrossOver" />
 <Edge Type="SuzieQ" />
 <Edge Type="Cumbia" />
-<Edge Type="Mambo" />
+<Edge Type="HookTurn" />
 </Edges>
 <Matches>
 <Match Type="SuzieQ_P" />
 <Match Type="CrossOver_P" />
 </Matches>
 </Move>
-<Move Type="TurnRight" Active="True" IK="On" Edges="4" Matches="2">
+<Move Type="TurnRight" Active="True" IK="On" Edges="6" Matches="2">
 <Edges>
 <Edge Type="Cumbia" />
-<Edge Type="CrossBodyLead" />
+<Edge Type="CrossOver" />
 <Edge Type="SuzieQ" />
+<Edge Type="Rumba" />
+<Edge Type="Pasito" />
 <Edge Type="Mambo" />
 </Edges>
 <Matches>
@@ -118,23 +127,22 @@
 <Edge Type="OutsideTurn" />
 <Edge Type="Copa" />
 <Edge Type="Enchufla" />
-<Edge Type="SuzieQ" />
+<Edge Type="InsideTurn" />
 </Edges>
 <Matches>
 <Match Type="OpenBreak_P" />
 </Matches>
 </Move>
-<Move Type="CrossBodyLead" Active="True" IK="On" Edges="9" Matches="1">
+<Move Type="CrossBodyLead" Active="True" IK="On" Edges="8" Matches="1">
 <Edges>
 <Edge Type="CrossBodyLead" />
 <Edge Type="InsideTurn" />
 <Edge Type="OutsideTurn" />
 <Edge Type="PartnerRightTurn" />
+<Edge Type="PartnerLeftTurn" />
 <Edge Type="Copa" />
-<Edge Type="OpenBreak" />
-<Edge Type="SuzieQ" />
+<Edge Type="HookTurn" />
 <Edge Type="Cumbia" />
-<Edge Type="Mambo" />
 </Edges>
 <Matches>
 <Match Type="CrossBodyLead_P" />
@@ -143,10 +151,10 @@
 <Move Type="PartnerRightTurn" Active="True" IK="On" Edges="6" Matches="2">
 <Edges>
 <Edge Type="CrossBodyLead" />
-<Edge Type="OpenBreak" />
 <Edge Type="PartnerLeftTurn" />
 <Edge Type="HookTurn" />
 <Edge Type="Rumba" />
+<Edge Type="OutsideTurn" />
 <Edge Type="Mambo" />
 </Edges>
 <Matches>
@@ -157,8 +165,8 @@
 <Move Type="PartnerLeftTurn" Active="True" IK="On" Edges="5" Matches="1">
 <Edges>
 <Edge Type="CrossBodyLead" />
-<Edge Type="OpenBreak" />
 <Edge Type="PartnerRightTurn" />
+<Edge Type="Copa" />
 <Edge Type="Rumba" />
 <Edge Type="Mambo" />
 </Edges>
@@ -169,30 +177,33 @@
 <Move Type="InsideTurn" Active="True" IK="On" Edges="5" Matches="1">
 <Edges>
 <Edge Type="CrossBodyLead" />
-<Edge Type="OpenBreak" />
 <Edge Type="OutsideTurn" />
 <Edge Type="SuzieQ" />
+<Edge Type="TurnRight" />
 <Edge Type="Mambo" />
 </Edges>
 <Matches>
 <Match Type="InsideTurn_P" />
 </Matches>
 </Move>
-<Move Type="OutsideTurn" Active="True" IK="On" Edges="4" Matches="1">
+<Move Type="OutsideTurn" Active="True" IK="On" Edges="6" Matches="1">
 <Edges>
 <Edge Type="CrossBodyLead" />
 <Edge Type="InsideTurn" />
 <Edge Type="CrossOver" />
-<Edge Type="Mambo" />
+<Edge Type="Copa" />
+<Edge Type="Rumba" />
+<Edge Type="PartnerLeftTurn" />
 </Edges>
 <Matches>
 <Match Type="OutsideTurn_P" />
 </Matches>
 </Move>
-<Move Type="Copa" Active="True" IK="On" Edges="4" Matches="1">
+<Move Type="Copa" Active="True" IK="On" Edges="5" Matches="1">
 <Edges>
 <Edge Type="CrossBodyLead" />
 <Edge Type="PartnerRightTurn" />
+<Edge Type="OutsideTurn" />
 <Edge Type="Rumba" />
 <Edge Type="Mambo" />
 </Edges>
@@ -200,11 +211,12 @@
 <Match Type="Copa_P" />
 </Matches>
 </Move>
-<Move Type="HookTurn" Active="True" IK="On" Edges="4" Matches="2">
+<Move Type="HookTurn" Active="True" IK="On" Edges="5" Matches="2">
 <Edges>
 <Edge Type="SuzieQ" />
 <Edge Type="CrossOver" />
 <Edge Type="Cumbia" />
+<Edge Type="Diagonal" />
 <Edge Type="Mambo" />
 </Edges>
 <Matches>
@@ -223,11 +235,12 @@
 <Match Type="Enchufla_P" />
 </Matches>
 </Move>
-<Move Type="DileQueNo" Active="True" IK="On" Edges="4" Matches="1">
+<Move Type="DileQueNo" Active="True" IK="On" Edges="5" Matches="1">
 <Edges>
 <Edge Type="Enchufla" />
 <Edge Type="ClosedBasic" />
 <Edge Type="OpenBreak" />
+<Edge Type="Copa" />
 <Edge Type="Mambo" />
 </Edges>
 <Matches>
@@ -239,8 +252,8 @@
 <Edge Type="CrossOver" />
 <Edge Type="Pasito" />
 <Edge Type="Diagonal" />
-<Edge Type="SuzieQ" />
 <Edge Type="TurnRight" />
+<Edge Type="HookTurn" />
 <Edge Type="Mambo" />
 </Edges>
 <Matches>
@@ -249,12 +262,13 @@
 <Match Type="Pasito_P" />
 </Matches>
 </Move>
-<Move Type="CrossOver" Active="True" IK="On" Edges="5" Matches="2">
+<Move Type="CrossOver" Active="True" IK="On" Edges="6" Matches="2">
 <Edges>
 <Edge Type="SuzieQ" />
-<Edge Type="CrossOver" />
 <Edge Type="Pasito" />
 <Edge Type="HookTurn" />
+<Edge Type="Diagonal" />
+<Edge Type="TurnRight" />
 <Edge Type="Mambo" />
 </Edges>
 <Matches>
@@ -264,7 +278,7 @@
 </Move>
 </MoveGraph>
 <Combinations>
-<Category Type="Intro" Total="3">
+<Category Type="Intro" Total="4">
 <Combo Name="Basics" Moves="4">
 <Move Type="Mambo" Times="1" />
 <Move Type="Rumba" Times="1" />
@@ -278,12 +292,18 @@
 <Move Type="CrossBodyLead" Times="1" />
 </Combo>
 <Combo Name="Open" Moves="3">
-<Move Type="Mambo" Times="1" />
+<Move Type="Cumbia" Times="1" />
 <Move Type="OpenBreak" Times="1" />
 <Move Type="CrossBodyLead" Times="2" />
 </Combo>
+<Combo Name="SideAndBack" Moves="4">
+<Move Type="Rumba" Times="1" />
+<Move Type="Cumbia" Times="1" />
+<Move Type="Diagonal" Times="1" />
+<Move Type="SuzieQ" Times="1" />
+</Combo>
 </Category>
-<Category Type="Beginning" Total="5">
+<Category Type="Verse" Total="5">
 <Combo Name="FirstTurn" Moves="4">
 <Move Type="Mambo" Times="1" />
 <Move Type="OpenBreak" Times="1" />
@@ -293,7 +313,7 @@
 <Combo Name="CrossAndBack" Moves="3">
 <Move Type="Rumba" Times="1" />
 <Move Type="CrossBodyLead" Times="2" />
-<Move Type="OpenBreak" Times="1" />
+<Move Type="Copa" Times="1" />
 </Combo>
 <Combo Name="LeftTurn" Moves="4">
 <Move Type="OpenBreak" Times="1" />
@@ -305,16 +325,16 @@
 <Move Type="ClosedBasic" Times="1" />
 <Move Type="DileQueNo" Times="1" />
 <Move Type="Enchufla" Times="1" />
-<Move Type="DileQueNo" Times="1" />
+<Move Type="ClosedBasic" Times="1" />
 </Combo>
 <Combo Name="Shines" Moves="4">
 <Move Type="SuzieQ" Times="1" />
 <Move Type="Pasito" Times="1" />
-<Move Type="CrossOver" Times="1" />
-<Move Type="Mambo" Times="1" />
+<Move Type="Diagonal" Times="1" />
+<Move Type="TurnRight" Times="1" />
 </Combo>
 </Category>
-<Category Type="Middle" Total="7">
+<Category Type="Montuno" Total="9">
 <Combo Name="Turns" Moves="4">
 <Move Type="OpenBreak" Times="1" />
 <Move Type="CrossBodyLead" Times="1" />
@@ -327,9 +347,11 @@
 <Move Type="CrossBodyLead" Times="1" />
 <Move Type="OutsideTurn" Times="1" />
 </Combo>
-<Combo Name="Shines" Moves="2">
-<Move Type="SuzieQ" Times="2" />
-<Move Type="CrossOver" Times="2" />
+<Combo Name="Shines" Moves="4">
+<Move Type="SuzieQ" Times="1" />
+<Move Type="CrossOver" Times="1" />
+<Move Type="Diagonal" Times="1" />
+<Move Type="Pasito" Times="1" />
 </Combo>
 <Combo Name="ShinesTwo" Moves="4">
 <Move Type="Pasito" Times="1" />
@@ -354,12 +376,30 @@
 <Move Type="Enchufla" Times="2" />
 <Move Type="DileQueNo" Times="1" />
 </Combo>
+<Combo Name="OutsideIn" Moves="4">
+<Move Type="OpenBreak" Times="1" />
+<Move Type="OutsideTurn" Times="1" />
+<Move Type="InsideTurn" Times="1" />
+<Move Type="CrossBodyLead" Times="1" />
+</Combo>
+<Combo Name="Hooks" Moves="4">
+<Move Type="CrossOver" Times="1" />
+<Move Type="HookTurn" Times="1" />
+<Move Type="Diagonal" Times="1" />
+<Move Type="TurnRight" Times="1" />
+</Combo>
 </Category>
-<Category Type="Ending" Total="1">
+<Category Type="Ending" Total="2">
 <Combo Name="Finish" Moves="4">
 <Move Type="OpenBreak" Times="1" />
 <Move Type="CrossBodyLead" Times="1" />
 <Move Type="PartnerRightTurn" Times="1" />
+<Move Type="Mambo" Times="1" />
+</Combo>
+<Combo Name="FinishInPlace" Moves="4">
+<Move Type="OpenBreak" Times="1" />
+<Move Type="PartnerRightTurn" Times="1" />
+<Move Type="PartnerLeftTurn" Times="1" />
 <Move Type="Mambo" Times="1" />
 </Combo>
 </Category>

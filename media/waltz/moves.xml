@@ -170,24 +170,36 @@
 </Step>
 </Move>
 <Move Type="UnderarmTurn_P" SizeX="0" SizeZ="20" Beats="6">
-<Step Foot="1" DirX="1" DirZ="1" Rot="-120" Beat="1">
-<Override X="20" Z="20" />
+<Step Foot="1" DirX="1" DirZ="1" Rot="-70" Beat="1">
+<Override X="15.6" Z="25.4" />
 <IK Hand="Right" Target="Opposite" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="-1" Rot="-120" Beat="2">
-<Override X="20" Z="20" />
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-70" Beat="1.5">
+<Override X="13" Z="17.4" />
 <IK Hand="Right" Target="Opposite" />
 </Step>
-<Step Foot="1" DirX="0" DirZ="1" Rot="-120" Beat="3">
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-70" Beat="2">
+<Override X="12.6" Z="9.4" />
 <IK Hand="Right" Target="Opposite" />
 </Step>
-<Step Foot="0" DirX="-1" DirZ="-1" Rot="0" Beat="4">
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-70" Beat="2.5">
+<Override X="4.6" Z="11.8" />
+<IK Hand="Right" Target="Opposite" />
+</Step>
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-80" Beat="3">
+<Override X="10.3" Z="16.6" />
+<IK Hand="Right" Target="Opposite" />
+</Step>
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="4">
+<Override X="0" Z="20" />
 <IK Hand="Right" Target="Opposite" />
 </Step>
 <Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="5">
+<Override X="0" Z="20" />
 <IK Hand="Right" Target="Opposite" />
 </Step>
 <Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="6">
+<Override X="0" Z="20" />
 <IK Hand="Right" Target="Opposite" />
 </Step>
 </Move>

@@ -1,11 +1,13 @@
 // generate.cpp: the danceplan generator (see generate.h for the procedure).
 #include "generate.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "duet/error.h"
 #include "duet/random.h"
 #include "model.h"
+#include "move_end.h"
 #include "xml_util.h"
 
 namespace duet::danceplan {
@@ -21,6 +23,9 @@ namespace {
 
 double micro(double t) { return std::round(t * 1e6) / 1e6 + 0.0; }
 
+// Endings that bring the couple back within this much of the nearest are as good as it.
+constexpr double kHomeCm = 1.0;
+
 class Generator {
 public:
     Generator(const Model& model, const Song& song, const GenerateOptions& options, DancePlan& plan)
@@ -32,6 +37,9 @@ public:
     void run(int pos, int prev) {
         pos_ = pos;
         prev_ = prev;
+        for (const PlanBeat& b : plan_.beats)  // the kept beats of regenerate_from
+            if (b.leader && b.leader->beat_in_move == 0)
+                if (const Move* lm = m_.moves->leader(b.leader->move)) at_ = then(at_, danced_end(*lm));
         choose_ending();
         if (prev_ < 0) {
             if (fits(leader(m_.first).beats)) place(m_.first);
@@ -39,6 +47,7 @@ public:
         }
         while (prev_ >= 0 && pos_ < beats_ && choose()) {}
         if (ending_) {
+            choose_homeward_ending();
             for (int node : ending_->sequence) place(node);
         }
         plan_.still_beats = beats_ - pos_;
@@ -61,6 +70,27 @@ private:
         }
         ending_ = usable[rng_.below(uint32_t(usable.size()))];
         reserve_ = ending_->beats;
+    }
+
+    // How far `e` leaves the couple from where it started: cm, and a degree counting as a cm.
+    static double away(const MoveEnd& e) { return std::hypot(e.x, e.z) + std::abs(std::remainder(e.yaw, 360.0)); }
+
+    // Of the ending combinations that fit, those that bring the leader (and with him, the moves
+    // matching face to face, the partner) back nearest to where he started: an odd number of
+    // place changes needs one more. The drawn ending stays when it is among them.
+    void choose_homeward_ending() {
+        std::vector<const ModelCombo*> best;
+        double nearest = 0;
+        for (const ModelCombo& c : m_.categories[size_t(m_.ending)]) {
+            if (pos_ + c.beats > beats_) continue;
+            MoveEnd e = at_;
+            for (int node : c.sequence) e = then(e, danced_end(leader(node)));
+            const double d = away(e);
+            if (best.empty() || d < nearest - kHomeCm) best.clear(), nearest = d;
+            if (d <= nearest + kHomeCm) best.push_back(&c);
+        }
+        if (best.empty() || std::find(best.begin(), best.end(), ending_) != best.end()) return;
+        ending_ = best[rng_.below(uint32_t(best.size()))];
     }
 
     // One choice: a combination or an independent move. False when nothing fits any more.
@@ -108,6 +138,7 @@ private:
             plan_.beats.push_back(std::move(pb));
         }
         pos_ += lm.beats;
+        at_ = then(at_, danced_end(lm));
         prev_ = node;
         ++plan_.moves;
     }
@@ -121,6 +152,7 @@ private:
     std::vector<int> parts_;
     int pos_ = 0, prev_ = -1, reserve_ = 0;
     const ModelCombo* ending_ = nullptr;
+    MoveEnd at_;  // where the leader stands after the moves so far, in his starting frame
     std::vector<const ModelCombo*> combos_;
     std::vector<int> edges_;
 };

@@ -12,8 +12,10 @@
 // 5. Every leader move gets a random <Match> as its partner move; the leader step and the
 //    partner step of the same beat of the two moves are paired. A move's beat without a <Step>
 //    is a null step (Foot 2). IK comes from the steps, switched off where the rules say IK="Off".
-// 6. The ending combination closes the plan. Moves are never cut: the beats after the last move
-//    are left still, and the plan says how many (StillBeats).
+// 6. The ending combination closes the plan. When another usable ending that fits brings the
+//    couple back nearer to where it started (the moves before left it one place change away,
+//    move_end.h: danced_end), one of those nearest is drawn instead. Moves are never cut: the
+//    beats after the last move are left still, and the plan says how many (StillBeats).
 // Combinations that name unknown or inactive moves are skipped (lint warns). Errors from lint
 // refuse generation. The sequence of draws uses duet::Random only, so same inputs and seed give
 // the same plan on every platform.

@@ -17,6 +17,9 @@ std::string at(const std::string& path, int line, const std::string& element, co
     return at_line(path, line, element + ": " + message);
 }
 
+// "moves.xml:12": where a move is written, inside a message about another file.
+std::string place(const std::string& path, int line) { return path + ":" + std::to_string(line); }
+
 std::string tag(const char* name, const std::string& type) { return "<" + std::string(name) + " Type=\"" + type + "\">"; }
 
 // The moves whose edges are not yet followed; a plain BFS over the Active graph.
@@ -51,11 +54,14 @@ Model build_model(const Rules& rules, const MoveSet& moves, const std::string& f
     const std::string& rp = rules.path;
     const std::vector<std::string> graph_names = rules.names();
 
-    // Each move the rules use, checked once: does it end ready for the next one?
+    // Each move the rules use, checked once: does it end ready for the next one, and does every
+    // step turn its foot at most half a turn?
     std::set<const Move*> turn_checked;
     auto check_turn = [&](const Move* mv) {
-        if (mv && turn_checked.insert(mv).second)
+        if (mv && turn_checked.insert(mv).second) {
             if (auto p = turn_problem(*mv, moves.path)) warnings.push_back(*p);
+            if (auto p = step_turn_problem(*mv, moves.path)) warnings.push_back(*p);
+        }
     };
     m.graph.resize(rules.graph.size());
     for (size_t i = 0; i < rules.graph.size(); ++i) {
@@ -84,16 +90,21 @@ Model build_model(const Rules& rules, const MoveSet& moves, const std::string& f
                                                           did_you_mean(p.name, moves.partner_names()))));
                 continue;
             }
-            mm.matches.push_back(pm);
             check_turn(pm);
-            if (mm.leader && pm->beats == mm.leader->beats)
+            // The partner dances her move beat by beat with his: a shorter one would leave her
+            // standing, a longer one be cut, so the pair is refused, not danced.
+            if (mm.leader && pm->beats != mm.leader->beats) {
+                m.problems.push_back(error_problem(at(rp, p.line, tag("Match", p.name) + " of " + g.type,
+                                                      p.name + " has " + std::to_string(pm->beats) + " beats (" +
+                                                          place(moves.path, pm->line) + ") but " + g.type + " has " +
+                                                          std::to_string(mm.leader->beats) + " (" + place(moves.path, mm.leader->line) +
+                                                          "; expected the same Beats: the partner's steps pair with the leader's beat by beat)")));
+                continue;
+            }
+            mm.matches.push_back(pm);
+            if (mm.leader)
                 if (auto pp = pair_problem(*mm.leader, *pm, kPartnerDistance, at_line(rp, p.line, tag("Match", p.name) + " of " + g.type)))
                     warnings.push_back(*pp);
-            if (mm.leader && pm->beats != mm.leader->beats)
-                warnings.push_back(warning_problem(at(rp, p.line, tag("Match", p.name) + " of " + g.type,
-                                                      p.name + " has " + std::to_string(pm->beats) + " beats but " + g.type +
-                                                          " has " + std::to_string(mm.leader->beats) +
-                                                          " (the partner's steps are paired beat by beat, the rest dropped)")));
         }
     }
 

@@ -3,13 +3,15 @@
 //
 // What counts as what:
 //   errors   (generation refuses): a graph move missing from the moves file's leader moves, an
-//            <Edge> naming no graph move, a <Match> naming no partner move.
+//            <Edge> naming no graph move, a <Match> naming no partner move, a <Match> whose
+//            partner move has other Beats than the leader move (danced beat by beat, it would
+//            leave her standing or be cut).
 //   warnings (reported; generation goes on): count attributes that disagree; a combination
 //            naming an unknown or inactive move (the combination is skipped); consecutive moves
 //            of a combination that no <Edge> joins; moves unreachable from the first move;
-//            moves with no way on; a matched partner move whose Beats differ from the leader's;
-//            a move that does not end in a stance turned by whole half turns, and a leader and
-//            partner move that do not end face to face (move_end.h).
+//            moves with no way on; a move that does not end in a stance turned by whole half
+//            turns, a step that turns its foot more than half a turn, and a leader and partner
+//            move that do not end face to face (move_end.h).
 #pragma once
 
 #include <string>

@@ -45,6 +45,18 @@ MoveEnd move_end(const Move& move) {
     return e;
 }
 
+MoveEnd danced_end(const Move& move) {
+    const MoveEnd e = move_end(move);
+    const FootplanOptions o;
+    if (std::abs(std::abs(std::remainder(e.yaw, 360.0)) - 180) > o.travel_degrees) return MoveEnd{};
+    return e;
+}
+
+MoveEnd then(const MoveEnd& start, const MoveEnd& next) {
+    const Foot at = place({start.x, start.z, start.yaw}, next.x, next.z, next.yaw);
+    return {at.x, at.z, at.yaw, next.feet_apart_deg};
+}
+
 std::optional<Problem> turn_problem(const Move& move, const std::string& path) {
     const MoveEnd e = move_end(move);
     const std::string where = "<Move Type=\"" + move.type + "\">: " + move.type;
@@ -58,17 +70,26 @@ std::optional<Problem> turn_problem(const Move& move, const std::string& path) {
     return std::nullopt;
 }
 
+std::optional<Problem> step_turn_problem(const Move& move, const std::string& path) {
+    double yaw[2] = {0, 0};  // each foot's turn so far, unwrapped (degrees)
+    for (const MoveStep& s : move.steps) {  // in beat order, the "and" after its beat
+        if (s.foot != kFootLeft && s.foot != kFootRight) continue;
+        const double to = yaw[1 - s.foot] + s.rot, turn = to - yaw[s.foot];
+        yaw[s.foot] = to;
+        if (std::abs(turn) <= kMaxStepTurnDegrees + 1e-9) continue;
+        const std::string beat = std::to_string(s.beat) + (s.half ? ".5" : "");
+        return warning_problem(at_line(path, s.line, "<Move Type=\"" + move.type + "\">: beat " + beat + ": the " +
+                                                         (s.foot == kFootLeft ? "left" : "right") + " foot turns " + degrees(std::abs(turn)) +
+                                                         " degrees in one step, at most " + degrees(kMaxStepTurnDegrees) +
+                                                         " (a spin is several steps: add steps on the \"and\", Beat=\"N.5\")"));
+    }
+    return std::nullopt;
+}
+
 std::optional<Problem> pair_problem(const Move& leader, const Move& partner, double distance, const std::string& where) {
     // World frame: the leader starts at the origin facing +X, the partner at (distance, 0) facing
     // -X; her frame's +X is the world's -X and her +Z the world's -Z.
-    // The footplans keep a move's end only when it is a half turn (a place change); any other
-    // end is taken back to the move's start (footplan_convert.h).
-    auto as_danced = [](MoveEnd e) {
-        const FootplanOptions o;
-        if (std::abs(std::abs(std::remainder(e.yaw, 360.0)) - 180) > o.travel_degrees) e = MoveEnd{};
-        return e;
-    };
-    const MoveEnd l = as_danced(move_end(leader)), p = as_danced(move_end(partner));
+    const MoveEnd l = danced_end(leader), p = danced_end(partner);
     const double px = distance - p.x, pz = -p.z;
     const double a = l.yaw * kDeg;
     const double wx = l.x + distance * std::cos(a), wz = l.z - distance * std::sin(a);  // where she should be

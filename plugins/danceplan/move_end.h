@@ -24,9 +24,27 @@ struct MoveEnd {
 
 MoveEnd move_end(const Move& move);
 
+// The end of `move` as the footplans dance it: a move ending turned by a half turn is a place
+// change and ends as written; any other move is brought back to where it began (its drift is
+// taken out, footplan_convert.h), so it ends at zero.
+MoveEnd danced_end(const Move& move);
+
+// Where `next` leaves the dancer when danced from where `start` left him (feet_apart_deg: next's).
+MoveEnd then(const MoveEnd& start, const MoveEnd& next);
+
 // A warning when the move does not end in a neutral stance turned by whole quarter turns, e.g.
 // "moves.xml:12: <Move Type="Spin">: Spin ends at -350 degrees, not -360 (...)".
 std::optional<Problem> turn_problem(const Move& move, const std::string& path);
+
+// Most a foot may turn in one step, degrees. The footplans place each foot turned by its
+// wrapped yaw, so a foot turning 270 degrees in one step would be danced as 90 the other way;
+// a spin is several steps (a pivot on the ball of the foot is a step with little travel).
+constexpr double kMaxStepTurnDegrees = 180;
+
+// A warning for the first step whose foot turns more than kMaxStepTurnDegrees from where it
+// stood (its Rot plus the support foot's turn since), e.g. "moves.xml:40: <Move Type="Spin">:
+// beat 6: the right foot turns 270 degrees in one step, at most 180 (...)".
+std::optional<Problem> step_turn_problem(const Move& move, const std::string& path);
 
 // A warning when danced together, leader move then partner move from the starting face-to-face
 // placement (`distance` cm apart), the two do not end face to face `distance` cm apart again;

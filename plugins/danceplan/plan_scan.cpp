@@ -195,7 +195,7 @@ bool root(const Tag& t, DancePlan& plan) {
     return true;
 }
 
-// One top-level element and, for a <LeaderStep> that has one, its <PartnerStep> line.
+// One top-level element and, for a <LeaderStep> that has them, its <PartnerStep> and "and" lines.
 bool element(Scanner& in, Beats& beats) {
     Tag t;
     if (!in.tag(t, kStepAttrs)) return false;
@@ -217,13 +217,31 @@ bool element(Scanner& in, Beats& beats) {
     if (!b || !step(t, s)) return false;
     b->leader = std::move(s);
     if (t.closed) return in.newline();
-    Tag p;
-    if (!in.newline() || !in.tag(p, kInnerPartnerAttrs) || p.name != "PartnerStep" || !p.closed || !in.newline()) return false;
-    PlanStep ps;
-    ps.beat_in_move = b->leader->beat_in_move;
-    if (p.has(MoveBeat) && !beat_number(p.value[MoveBeat], kMaxMoveBeats, ps.beat_in_move)) return false;
-    if (!step_body(p, ps)) return false;
-    b->partner = std::move(ps);
+    if (!in.newline()) return false;
+    // Inside, one line each and in save_plan's order: <PartnerStep>, <AndStep>, <PartnerAndStep>.
+    while (!in.peek("</LeaderStep>")) {
+        Tag p;
+        if (!in.tag(p, kInnerPartnerAttrs) || !p.closed || !in.newline()) return false;
+        if (p.name == "PartnerStep") {
+            if (b->partner || b->leader_and || b->partner_and) return false;
+            PlanStep ps;
+            ps.beat_in_move = b->leader->beat_in_move;
+            if (p.has(MoveBeat) && !beat_number(p.value[MoveBeat], kMaxMoveBeats, ps.beat_in_move)) return false;
+            if (!step_body(p, ps)) return false;
+            b->partner = std::move(ps);
+            continue;
+        }
+        // PlanReader::and_step: no MoveBeat of its own, a real step; the partner's needs her step.
+        const bool leader = p.name == "AndStep";
+        if (!leader && p.name != "PartnerAndStep") return false;
+        std::optional<PlanStep>& slot = leader ? b->leader_and : b->partner_and;
+        if (slot || p.has(MoveBeat) || (leader && b->partner_and) || (!leader && !b->partner)) return false;
+        PlanStep half;
+        if (!step_body(p, half) || half.foot == kFootNone) return false;
+        half.beat_in_move = leader ? b->leader->beat_in_move : b->partner->beat_in_move;
+        slot = std::move(half);
+    }
+    if (!b->partner && !b->leader_and && !b->partner_and) return false;
     return in.literal("</LeaderStep>") && in.newline();
 }
 

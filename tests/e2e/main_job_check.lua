@@ -71,13 +71,18 @@ local function expected_footprints(who, left, right)
                  cur = { [0] = feet[0], [1] = feet[1] }, count = { [0] = 0, [1] = 0 }, placed = {} }
       end
       move.last_beat = s.move_beat
-      if s.foot == 0 or s.foot == 1 then
-        local f = s.foot
-        move.cur[f] = from_relative(move.cur[1 - f], s.x, s.z, math.rad(s.rot))
-        move.count[f] = move.count[f] + 1
-        move.placed[#move.placed + 1] = { foot = f, k = move.count[f], raw = move.cur[f], beat = b.beat,
-                                          time = song:time_at_beat(b.beat) }
+      local function put(step, time)
+        if step.foot == 0 or step.foot == 1 then
+          local f = step.foot
+          move.cur[f] = from_relative(move.cur[1 - f], step.x, step.z, math.rad(step.rot))
+          move.count[f] = move.count[f] + 1
+          move.placed[#move.placed + 1] = { foot = f, k = move.count[f], raw = move.cur[f], beat = b.beat, time = time }
+        end
       end
+      put(s, song:time_at_beat(b.beat))
+      -- The step on the "and" after the beat (a spin's, a chasse's): half way to the next beat.
+      local half = b[who .. "_and"]
+      if half then put(half, (song:time_at_beat(b.beat) + song:time_at_beat(b.beat + 1)) / 2) end
     end
   end
   close_move()

@@ -1,7 +1,8 @@
 -- The salsa repertoire (issue 17): media/salsa lints clean, every generated plan obeys its rules
 -- (1000 seeds on the default song), and the default plan is varied: no leader move over 30 % of
 -- the moves, at least 10 different ones, the hands joined far less than all the time, and the
--- partner's choice varying where a move has several Matches.
+-- partner's choice varying where a move has several Matches; the two variety goals hold for
+-- nearly every seed.
 local danceplan = require "danceplan"
 local pipeline = require "duet.pipeline"
 local d = pipeline.defaults()
@@ -38,12 +39,14 @@ assert(joined <= 0.75, "the hands are not joined all the time")
 
 local partner_for = {}  -- leader move -> set of partner moves danced with it
 local worst_share, fewest = 0, math.huge
+local varied = 0  -- of seeds 1..200: plans meeting both goals (top move <= 30 %, >= 10 moves)
 for seed = 1, 1000 do
   local plan = danceplan.generate { song = song, rules = rules, moves = moves, seed = seed }
   local found = plan:check(rules, moves)
   assert(#found == 0, ("seed %d: the plan leaves the rules: %s"):format(seed, tostring(found[1] and found[1].message)))
   local sh, n = stats(plan)
   worst_share, fewest = math.max(worst_share, sh), math.min(fewest, n)
+  if seed <= 200 and sh <= 0.30 and n >= 10 then varied = varied + 1 end
   for beat in plan:beats() do
     if beat.leader and beat.partner and beat.leader.move_beat == 1 then
       local set = partner_for[beat.leader.move] or {}
@@ -54,9 +57,52 @@ for seed = 1, 1000 do
 end
 print(("1000 seeds: every plan obeys the rules; the top move's share at most %.0f %%, at least %d different moves")
   :format(100 * worst_share, fewest))
+-- The goals hold for nearly every seed, not only the default one: the rules' graph and
+-- combinations spread the choices (media/salsa/rules.xml). All 200 when written (before: 86 %).
+print(("seeds 1-200: %.1f %% of the plans have no move over 30 %% and at least 10 different ones"):format(varied / 2))
+assert(varied >= 194, "at least 97 % of 200 seeds meet both variety goals")
 for _, m in ipairs { "PartnerRightTurn", "SuzieQ", "TurnRight" } do
   local n = 0
   for _ in pairs(partner_for[m] or {}) do n = n + 1 end
   assert(n >= 2, m .. ": the partner's choice varies between its Matches")
 end
+-- The couple comes back: every place change ends at the same spot, so place changes no longer add
+-- up (mixed, they had drifted the couple a median 64 cm by the end of the plan, 128 cm at the 90th
+-- percentile), and the generator closes with the ending that brings the couple home. Measured on
+-- the footplans (stepspace.footplans), independently of the generator: the centre of the four feet.
+local stepspace = require "stepspace"
+local home, farthest = 0, 0
+for seed = 1, 100 do
+  local plan = danceplan.generate { song = song, rules = rules, moves = moves, seed = seed }
+  local fl, fp = stepspace.footplans(plan, song)
+  local feet = {}
+  local function stand(who, fplan)
+    local st = fplan:start()
+    feet[who .. "left"], feet[who .. "right"] = st.left, st.right
+  end
+  stand("l", fl)
+  stand("p", fp)
+  local function centre()
+    local x, z = 0, 0
+    for _, f in pairs(feet) do x, z = x + f.x / 4, z + f.z / 4 end
+    return x, z
+  end
+  local x0, z0 = centre()
+  local steps = {}
+  for who, fplan in pairs { l = fl, p = fp } do
+    for _, s in ipairs(fplan:steps()) do steps[#steps + 1] = { t = s.touch_down, key = who .. s.foot, at = s.f1 } end
+  end
+  table.sort(steps, function(a, b) return a.t < b.t end)
+  for _, s in ipairs(steps) do
+    feet[s.key] = s.at
+    local x, z = centre()
+    farthest = math.max(farthest, math.sqrt((x - x0) ^ 2 + (z - z0) ^ 2))
+  end
+  local x, z = centre()
+  if math.sqrt((x - x0) ^ 2 + (z - z0) ^ 2) <= 2 then home = home + 1 end
+end
+print(("seeds 1-100: the couple ends within 2 cm of where it started in %d %%; never farther than %.0f cm from it")
+  :format(home, farthest))
+assert(home >= 95, "the couple comes back by the end of the plan")
+assert(farthest <= 100, "place changes do not add up: the couple stays within a metre of its start")
 print("danceplan_salsa_repertoire: ok")

@@ -23,7 +23,11 @@ local steps = fl:steps()
 for i, s in ipairs(steps) do
   assert(s.foot == "left" or s.foot == "right")
   assert(s.start <= s.lift_off and s.lift_off <= s.touch_down and s.touch_down <= s["end"])
-  assert(math.abs(s.touch_down - song:beats()[s.beat].time) < 1e-9, "touch-down on the beat")
+  -- on its beat, or on the "and" after it (the salsa's spins step there too)
+  local beats = song:beats()
+  local on_beat = math.abs(s.touch_down - beats[s.beat].time) < 1e-9
+  local on_and = beats[s.beat + 1] and math.abs(s.touch_down - (beats[s.beat].time + beats[s.beat + 1].time) / 2) < 1e-6
+  assert(on_beat or on_and, "touch-down on the beat or its \"and\"")
   if i > 1 then assert(s.touch_down > steps[i - 1].touch_down) end
 end
 for _, d in ipairs(drifts) do

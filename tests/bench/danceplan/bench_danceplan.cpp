@@ -30,7 +30,7 @@ GenerateOptions options(uint64_t seed) {
     GenerateOptions o;
     o.seed = seed;
     o.combination_chance = 0.4;
-    o.parts = {{"Intro", 0.1}, {"Beginning", 0.3}, {"Middle", 0.85}};
+    o.parts = {{"Intro", 0.1}, {"Verse", 0.3}, {"Montuno", 0.85}};
     return o;
 }
 

@@ -75,7 +75,12 @@ TEST_CASE("lint on the appendix files: the RightTurn slip, the counts, the missi
     CHECK(std::count(messages.begin(), messages.end(),
                      moves_path + ":248: <Move Type=\"TurnRight_P\">: TurnRight_P: its feet end turned 179 degrees apart "
                                   "(expected side by side, turned the same way, to start the next move)") == 1);
-    CHECK(problems.size() == 6);
+    // Both spin a left foot 358 degrees in one step, which the footplans would dance as 2 the
+    // other way (move_end.h: step_turn_problem).
+    CHECK(std::count_if(messages.begin(), messages.end(), [](const std::string& msg) {
+              return msg.find("the left foot turns 358 degrees in one step, at most 180") != std::string::npos;
+          }) == 2);
+    CHECK(problems.size() == 8);
     // The Intro combination is skipped, the others are usable.
     Model model = build_model(r, m);
     CHECK(model.categories[0].empty());

@@ -135,9 +135,11 @@ TEST_CASE("cha-cha, bachata, merengue: 1000 seeds each, every property holds and
             const auto danced = danced_moves(p);
             for (const auto& d : danced) REQUIRE(song.beats[size_t(d.first_beat - 1)].beat == 1);
             if (std::string(name) == "cha-cha") {
-                // Its chasses: a step on the "and" of beats 3 and 7 of every move, for each dancer.
+                // Its chasses: a step on the "and" of beats 3 and 7 of every move, for each dancer
+                // (the spot turn's spin has more, on the "and" of 1 and 2).
                 int ands = 0;
-                for (const PlanBeat& b : p.beats) ands += (b.leader_and ? 1 : 0) + (b.partner_and ? 1 : 0);
+                for (const PlanBeat& b : p.beats)
+                    if (move_beat(*b.leader) == 3 || move_beat(*b.leader) == 7) ands += (b.leader_and ? 1 : 0) + (b.partner_and ? 1 : 0);
                 REQUIRE(ands == 4 * int(danced.size()));
             }
             REQUIRE(check_plan(p, r, m).empty());
@@ -182,5 +184,8 @@ TEST_CASE("half-beat steps: kept through the plan file, and quick in the footpla
         ++quick;
         CHECK(std::abs(s.touch_down - s.lift_off - 0.125) < 1e-6);
     }
-    CHECK(quick == 2 * int(danced_moves(p).size()));
+    int leader_ands = 0;
+    for (const PlanBeat& b : p.beats) leader_ands += b.leader_and ? 1 : 0;
+    CHECK(leader_ands >= 2 * int(danced_moves(p).size()));  // two chasses a move, and a spin's "and"s
+    CHECK(quick == leader_ands);
 }

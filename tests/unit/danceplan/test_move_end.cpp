@@ -82,3 +82,46 @@ TEST_CASE("move_end counts the steps on the \"and\": a turn finished on a half b
     CHECK(move_end(m.moves[0]).yaw == doctest::Approx(-360));
     CHECK_FALSE(turn_problem(m.moves[0], m.path));
 }
+
+TEST_CASE("step_turn_problem: a foot turning more than half a turn in one step is named, at its line") {
+    // Three Rot="-120" steps spin 360 degrees, but the left foot on beat 2 turns from 0 to -240
+    // (the right foot's -120 and its own -120): the footplans would turn it 120 the other way.
+    const MoveSet three = one_move("<Step Foot=\"1\" DirX=\"0\" DirZ=\"1\" Rot=\"-120\" Beat=\"1\" />\n"
+                                   "<Step Foot=\"0\" DirX=\"0\" DirZ=\"-1\" Rot=\"-120\" Beat=\"2\" />\n"
+                                   "<Step Foot=\"1\" DirX=\"0\" DirZ=\"1\" Rot=\"-120\" Beat=\"3\" />\n"
+                                   "<Step Foot=\"0\" DirX=\"0\" DirZ=\"-1\" Rot=\"0\" Beat=\"4\" />\n");
+    CHECK_FALSE(turn_problem(three.moves[0], three.path));  // it does end turned 360
+    const auto p = step_turn_problem(three.moves[0], three.path);
+    REQUIRE(p);
+    CHECK_FALSE(p->error());
+    CHECK(p->message == "spin.xml:5: <Move Type=\"Spin\">: beat 2: the left foot turns 240 degrees in one step, at most 180 (a spin "
+                        "is several steps: add steps on the \"and\", Beat=\"N.5\")");
+    // The same spin in six steps of 60 degrees (each foot turns 120 a step) is fine.
+    std::string six;
+    for (int i = 0; i < 6; ++i)
+        six += "<Step Foot=\"" + std::to_string(1 - i % 2) + "\" DirX=\"0\" DirZ=\"" + (i % 2 ? "-1" : "1") + "\" Rot=\"-60\" Beat=\"" +
+               std::to_string(1 + i / 2) + (i % 2 ? ".5" : "") + "\" />\n";
+    const MoveSet spread = one_move(six + "<Step Foot=\"1\" DirX=\"0\" DirZ=\"1\" Rot=\"0\" Beat=\"4\" />\n");
+    REQUIRE(spread.moves[0].steps.size() == 7);
+    CHECK(move_end(spread.moves[0]).yaw == doctest::Approx(-360));
+    CHECK_FALSE(turn_problem(spread.moves[0], spread.path));
+    CHECK_FALSE(step_turn_problem(spread.moves[0], spread.path));
+    // A turn on the "and" counts in its place: 170 on beat 1, then 200 on 1.5 is named there.
+    const MoveSet half = one_move("<Step Foot=\"1\" DirX=\"0\" DirZ=\"1\" Rot=\"170\" Beat=\"1\" />\n"
+                                  "<Step Foot=\"0\" DirX=\"0\" DirZ=\"-1\" Rot=\"30\" Beat=\"1.5\" />\n"
+                                  "<Step Foot=\"1\" DirX=\"0\" DirZ=\"1\" Rot=\"160\" Beat=\"4\" />\n");
+    const auto h = step_turn_problem(half.moves[0], half.path);
+    REQUIRE(h);
+    CHECK(h->message.find("spin.xml:5: <Move Type=\"Spin\">: beat 1.5: the left foot turns 200 degrees in one step") == 0);
+}
+
+TEST_CASE("every move of every dance in media/ turns each foot at most half a turn a step") {
+    for (const char* dance : {"salsa", "waltz", "cha-cha", "bachata", "merengue"}) {
+        const MoveSet m = moves_file(source_file(std::string("media/") + dance + "/moves.xml"));
+        for (const Move& mv : m.moves) {
+            CAPTURE(mv.type);
+            const auto p = step_turn_problem(mv, m.path);
+            CHECK_MESSAGE(!p, (p ? p->message : std::string()));
+        }
+    }
+}

@@ -136,3 +136,26 @@ TEST_CASE("single-byte damage anywhere: the scanner agrees or gives up") {
         scanner_agrees(s);
     }
 }
+
+TEST_CASE("the scanner reads the steps on the \"and\" (the cha-cha's chasses, the salsa's spins)") {
+    const Rules r = dptest::rules_file(dptest::source_file("media/cha-cha/rules.xml"));
+    const MoveSet m = dptest::moves_file(dptest::source_file("media/cha-cha/moves.xml"));
+    GenerateOptions o;
+    o.seed = 5;
+    const std::string bytes = save_plan(generate(steady_song(120, 256), r, m, o));
+    REQUIRE(bytes.find("<PartnerAndStep ") != std::string::npos);
+    CHECK(scanner_agrees(bytes));
+    // Other orders and a partner's "and" without her step: the tinyxml2 reader decides.
+    std::string head = "<?xml version=\"1.0\" ?>\n<DancePlan Moves=\"1\" BeatsPerSecond=\"2\">\n"
+                       "<LeaderStep DanceBeat=\"1\" ParentMove=\"M\" MoveBeat=\"1\" Foot=\"0\" X=\"0\" Z=\"0\" Rot=\"0\">\n";
+    std::string tail = "</LeaderStep>\n</DancePlan>\n";
+    std::string partner = "<PartnerStep ParentMove=\"M_P\" Foot=\"1\" X=\"0\" Z=\"0\" Rot=\"0\" IK=\"0\" />\n";
+    std::string leader_and = "<AndStep ParentMove=\"M\" Foot=\"1\" X=\"0\" Z=\"20\" Rot=\"-60\" />\n";
+    std::string partner_and = "<PartnerAndStep ParentMove=\"M_P\" Foot=\"0\" X=\"0\" Z=\"-20\" Rot=\"60\" IK=\"1\" />\n";
+    CHECK(scanner_agrees(head + partner + leader_and + partner_and + tail));
+    CHECK(scanner_agrees(head + leader_and + tail));
+    CHECK_FALSE(scanner_agrees(head + leader_and + partner + tail));
+    CHECK_FALSE(scanner_agrees(head + partner_and + tail));
+    CHECK_FALSE(scanner_agrees(head + partner + partner_and + leader_and + tail));
+    CHECK_FALSE(scanner_agrees(head + tail));
+}

@@ -24,7 +24,7 @@ TEST_CASE("salsa: 1000 seeds, every property holds and check finds nothing") {
         GenerateOptions o;
         o.seed = seed;
         o.combination_chance = double(seed % 11) / 10.0;
-        o.parts = {{"Intro", 0.1}, {"Beginning", 0.3}, {"Middle", 0.85}};
+        o.parts = {{"Intro", 0.1}, {"Verse", 0.3}, {"Montuno", 0.85}};
         DancePlan p = generate(song, r, m, o);
         check_plan_properties(p, r, m, beats);
         REQUIRE(*p.still_beats < max_beats);
