@@ -362,23 +362,25 @@
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
 </Step>
 </Move>
-<!-- enchufla: 1 L forward, 2 R replace, 3 L out to his left, turning right; 5 R, 6 L a half turn right, 7 R close: they change places,
-     he ending where the cross-body lead leaves him (so that any place change after it brings them back) -->
+<!-- enchufla: 1 L forward, 2 R replace a little to his left, 3 L 45 cm out to his left, out of her way, opening 30 degrees to the right;
+     she passes him right shoulder to right shoulder on 4-5 (his right leg stands off her line from 2 on: before, it swung across
+     her path on 4 and their legs came 0.3 cm apart); 5 R back behind the left, 6 L around, a half turn right, 7 R close: they
+     change places, he ending where the cross-body lead leaves him (so that any place change after it brings them back) -->
 <Move Type="Enchufla" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="1">
 <Override X="15" Z="20" />
 </Step>
-<Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="2">
-<Override X="15" Z="20" />
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-15" Beat="2">
+<Override X="15" Z="10" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="-1" Rot="-60" Beat="3">
-<Override X="13.7" Z="40" />
+<Step Foot="0" DirX="-1" DirZ="-1" Rot="-15" Beat="3">
+<Override X="6.8" Z="44.8" />
 </Step>
-<Step Foot="1" DirX="-1" DirZ="1" Rot="-60" Beat="5">
-<Override X="19.2" Z="3.2" />
+<Step Foot="1" DirX="-1" DirZ="-1" Rot="-30" Beat="5">
+<Override X="13.7" Z="3.7" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="-1" Rot="-60" Beat="6">
-<Override X="3.7" Z="23.7" />
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-120" Beat="6">
+<Override X="34.2" Z="9.2" />
 </Step>
 <Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
 <Override X="0" Z="20" />
@@ -971,30 +973,30 @@
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 </Move>
-<!-- enchufla: 1 R back, 2 L replace, 3 R forward, turning right; 5 L past him, his left hand over her head, 6 R a half turn right, 7 L close: she ends where the cross-body lead leaves her -->
+<!-- enchufla: 1 R back, 2 L replace, 3 R forward, turning 30 degrees right; 5 L forward past him, right shoulder to right shoulder,
+     45 cm to the side of his line, his left hand over her head; 6 R around him, a half turn right to face him, 7 L close: she
+     ends where the cross-body lead leaves her -->
 <Move Type="Enchufla_P" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="1" DirX="-1" DirZ="1" Rot="0" Beat="1">
-<Override X="20" Z="20" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="2">
-<Override X="20" Z="20" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="1" DirX="1" DirZ="1" Rot="-45" Beat="3">
-<Override X="22.9" Z="12.1" />
+<Step Foot="1" DirX="1" DirZ="1" Rot="-30" Beat="3">
+<Override X="35" Z="5" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="0" DirX="1" DirZ="-1" Rot="-65" Beat="5">
-<Override X="44.4" Z="42.6" />
+<Step Foot="0" DirX="1" DirZ="-1" Rot="-30" Beat="5">
+<Override X="33.3" Z="42.3" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="1" DirX="1" DirZ="-1" Rot="-70" Beat="6">
-<Override X="12.9" Z="42.5" />
+<Step Foot="1" DirX="1" DirZ="-1" Rot="-120" Beat="6">
+<Override X="65.1" Z="2.8" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
-<Step Foot="0" DirX="-1" DirZ="-1" Rot="0" Beat="7">
-<Override X="0.1" Z="20" />
+<Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="7">
+<Override X="0" Z="20" />
 <IK Hand="Right" Target="Opposite" Grip="cup" />
 </Step>
 <Step Foot="2" DirX="0" DirZ="0" Rot="0" Beat="8">
