@@ -77,7 +77,7 @@ std::optional<Problem> step_turn_problem(const Move& move, const std::string& pa
         const double to = yaw[1 - s.foot] + s.rot, turn = to - yaw[s.foot];
         yaw[s.foot] = to;
         if (std::abs(turn) <= kMaxStepTurnDegrees + 1e-9) continue;
-        const std::string beat = std::to_string(s.beat) + (s.half ? ".5" : "");
+        const std::string beat = beat_attribute(s);
         return warning_problem(at_line(path, s.line, "<Move Type=\"" + move.type + "\">: beat " + beat + ": the " +
                                                          (s.foot == kFootLeft ? "left" : "right") + " foot turns " + degrees(std::abs(turn)) +
                                                          " degrees in one step, at most " + degrees(kMaxStepTurnDegrees) +
