@@ -53,8 +53,20 @@ glm::dquat basis_rotation(glm::dvec3 b0, glm::dvec3 f0, glm::dvec3 b, glm::dvec3
 // scripts/naturalness.lua (pairs 01-08, both dancers pooled; definitions in its --help); the
 // model's own amplitudes are set so that its clips, danced by the main job, come out near them.
 namespace figure {
-// Hips down-up per step: CMU 2.1 cm peak-to-peak between successive touch-downs.
-constexpr double kBob = 2.2;
+// Hips down-up per step: CMU 2.1 cm peak-to-peak between successive touch-downs. Together with
+// the lowering where a leg must reach, 1.8 gives the main job 1.8-1.9 cm per step (seeds 3, 7,
+// 11) and a hips vertical kinetic energy nearer the CMU leaders' (2.2 gave 2.1 cm but about
+// twice their mean squared vertical speed, and a higher FID_k).
+constexpr double kBob = 1.8;
+// When in the beat the hips are lowest (beats after the touch-down): each dancer's own, and
+// drifting from step to step. The CMU couples' two hips' vertical velocities correlate at 0.14
+// (mean over 2 s windows, pairs 01-08), at no lag above 0.2: each bobs in their own time. One
+// lag for both (0.15) made the built-in couple bob in step (0.74 in the main job, seed 7, and
+// about 9 of its FID_i of 18.4); 0.2 beats apart it measures 0.15-0.18. Both lags stay near the
+// touch-down, where the legs' own lowering for reach falls: lags further from it (0.34 for the
+// follower) summed to a lumpier path, hips acceleration p99 over 1050 cm/s^2 on seed 11.
+// kBobLagDrift is the per-step spread, eased from beat to beat (more, 0.12, raised FID_k).
+constexpr double kBobLagLeader = 0.25, kBobLagFollower = 0.05, kBobLagDrift = 0.04;
 // Hips over the support foot: CMU hips lateral offset from the ankle midpoint, amplitude 5.7 cm.
 // The pelvis moves this fraction of the way from the midpoint to the weighted foot.
 constexpr double kWeightShift = 0.6;
@@ -100,6 +112,7 @@ struct Style {
     double arm_forward = 10 * kDeg;
     double elbow = figure::kElbowBend;
     double phase = 0;              // of the trunk and arm oscillations, radians
+    double bob_lag = figure::kBobLagLeader;  // beats from a touch-down to the hips' lowest point
 };
 
 // A uniform number in [-1, 1] that depends only on (seed, index, channel): per-step variation.
@@ -121,6 +134,7 @@ Style make_style(uint64_t seed, bool follower) {
     }
     s.arm_down += 8 * kDeg * jitter(seed, -1, 7);
     s.elbow += 8 * kDeg * jitter(seed, -1, 8);
+    s.bob_lag = (follower ? figure::kBobLagFollower : figure::kBobLagLeader) + 0.04 * jitter(seed, -1, 9);
     return s;
 }
 
@@ -335,7 +349,8 @@ ProceduralClip make_procedural_clip(const std::string& name, const std::vector<P
         const double t = f * m.frame_time, beats = t / o.beat;
         const double dancing = smoothstep((t - first_touch + o.beat) / o.beat) * smoothstep((last_touch + o.beat - t) / o.beat);
         const double bob = figure::kBob * st.bob * per_beat(st, 11, beats, 0.15) * dancing;
-        py[size_t(f)] -= bob * 0.5 * (1 + std::cos(2 * M_PI * (beats - 0.15)));
+        const double lag = st.bob_lag + per_beat(st, 13, beats, figure::kBobLagDrift) - 1;
+        py[size_t(f)] -= bob * 0.5 * (1 + std::cos(2 * M_PI * (beats - lag)));
     }
 
     // 3. Joint rotations per frame.

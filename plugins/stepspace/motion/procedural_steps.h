@@ -4,9 +4,9 @@
 // foot, Rot in degrees, docs/formats.md) it animates a skeleton with the CMU joint names, hierarchy
 // and channel layout as a salsa body, with figures measured on the CMU salsa couples
 // (procedural_steps.cpp, namespace figure): the weight follows the stepping foot with a lag, the
-// knees give the hips a down-up of about 2 cm on every beat (two-bone leg IK, duet/two_bone.h),
-// Cuban hip motion (lateral shift, roll and yaw against the feet), a chest that counter-rotates
-// and tilts, a heel-toe roll (toe-off with the toes bent, then a flat landing), a low swing whose
+// knees give the hips a down-up of about 2 cm on every beat, lowest at each dancer's own lag after
+// the touch-down, so that a couple does not bob in step (two-bone leg IK, duet/two_bone.h), Cuban
+// hip motion (lateral shift, roll and yaw against the feet), a chest that counter-rotates and tilts, a heel-toe roll (toe-off with the toes bent, then a flat landing), a low swing whose
 // ankle rises and falls in one smooth hump and that glides in, slow horizontally and vertically,
 // over the last third before it lands, and free arms bent at the elbow that swing against the feet. A
 // style seed varies the amplitudes per dancer and per beat. Because the model places the

@@ -341,3 +341,30 @@ TEST_CASE("procedural body: the knees move smoothly after lift-off (no accelerat
     CHECK(median_peak < 1.2 * kSpike);
     CHECK(p90 < 2.1 * kSpike);
 }
+
+TEST_CASE("procedural body: leader and follower bob in their own time (hips vertical velocities not in step)") {
+    // The correlation of the two hips' vertical velocities per 2 s window, the last of FID_i's
+    // features (naturalness.cpp), for each move danced by the leader and by the follower on the
+    // same beats: CMU couples 0.14 (mean over windows, pairs 01-08). With one bob lag for both
+    // the built-in couple bobbed in step (0.74 in the main job, seed 7; the clips on their own 0.9).
+    constexpr int kCorrelation = 11;
+    ProceduralOptions o;
+    o.fps = 60;
+    const std::vector<ProceduralClip> clips = make_builtin_clips(o);
+    double sum = 0;
+    int windows = 0;
+    for (const ProceduralClip& c : clips) {
+        const size_t at = c.name.find("_leader");
+        if (at == std::string::npos) continue;
+        const std::string hers = std::string(c.name).replace(at, 7, "_follower");
+        const auto d = std::find_if(clips.begin(), clips.end(), [&](const ProceduralClip& x) { return x.name == hers; });
+        REQUIRE(d != clips.end());
+        const FeatureRows rows = interaction_features(dancer_track(c.motion, 1.0 / 60), dancer_track(d->motion, 1.0 / 60));
+        for (const auto& r : rows) sum += r[kCorrelation], ++windows;
+    }
+    REQUIRE(windows >= 24);
+    const double mean = sum / windows;
+    MESSAGE("hips vertical velocity correlation, leader vs follower clips: " << mean << " over " << windows << " windows");
+    CHECK(mean <= 0.4);
+    CHECK(mean >= -0.4);  // not in anti-phase either: their own time, not his opposite
+}
