@@ -11,7 +11,8 @@
 //   fp:save(path)  fp:dancer()  fp:duration()  fp:size()
 //   fp:steps() -> { {foot="left"|"right", beat= (1-based song beat, 0 if none), move=,
 //                    start=, lift_off=, touch_down=, ["end"]= (seconds),
-//                    f0={x=, z=, yaw=}, f1=..., sup=... (cm, radians)}, ... }
+//                    f0={x=, z=, yaw=}, f1=..., sup=... (cm, radians),
+//                    pivot= (a turn step, danced on the ball of the foot: duet/footplan.h)}, ... }
 //   fp:start() -> {left={x=, z=, yaw=}, right=...}       (the feet at time 0)
 #include "duet/footplan_convert.h"
 #include "duet/footplan_reach.h"
@@ -63,12 +64,14 @@ int w_Footplan_start(lua_State* L) {
 int w_Footplan_steps(lua_State* L) {
     return lua::guard(L, [&] {
         const DancerFootplan& fp = *self(L);
+        const std::vector<bool> pivots = pivot_steps(fp);
         lua_createtable(L, int(fp.steps.size()), 0);
         for (size_t i = 0; i < fp.steps.size(); ++i) {
             const Footstep& s = fp.steps[i];
-            lua_createtable(L, 0, 11);
+            lua_createtable(L, 0, 12);
             lua::set_fields(L, {{"foot", foot_name(s.foot)}, {"beat", s.beat + 1}, {"move", s.move}, {"start", s.start},
                                 {"lift_off", s.lift_off}, {"touch_down", s.touch_down}, {"end", s.end}});
+            lua::set_field_bool(L, "pivot", pivots[i]);
             push_placement(L, "f0", s.f0), push_placement(L, "f1", s.f1), push_placement(L, "sup", s.sup);
             lua_rawseti(L, -2, lua_Integer(i + 1));
         }

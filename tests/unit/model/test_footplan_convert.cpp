@@ -7,6 +7,7 @@
 
 #include "duet/error.h"
 
+#include <algorithm>
 #include <cmath>
 
 using namespace duet;
@@ -253,4 +254,57 @@ TEST_CASE("a place change: a move ending in a half turn is kept as written, both
     final_feet(back.footplan.leader, left, right);
     check_at(left, 0, -10, 0, 1e-9);
     check_at(right, 0, 10, 0, 1e-9);
+}
+
+namespace {
+// A footplan of one dancer whose steps turn the active foot by these angles (degrees), feet
+// alternating from the left; only the yaws matter to pivot_steps.
+DancerFootplan turning(const std::vector<double>& turns_deg) {
+    DancerFootplan fp;
+    double yaw[2] = {0, 0};
+    for (size_t i = 0; i < turns_deg.size(); ++i) {
+        Footstep s;
+        const int f = int(i % 2);
+        s.foot = Foot(f);
+        s.f0.yaw = wrap_angle(yaw[f]);
+        yaw[f] += turns_deg[i] * kDeg;
+        s.f1.yaw = wrap_angle(yaw[f]);
+        fp.steps.push_back(s);
+    }
+    return fp;
+}
+} // namespace
+
+TEST_CASE("pivots: every step of a spin or a half turn, not the cumbia's turned-out steps nor swivels") {
+    using V = std::vector<bool>;
+    // A full turn clockwise in steps of up to 150 degrees (as media/salsa's spins), then straight.
+    CHECK(pivot_steps(turning({-60, -120, -150, -150, -90, 0})) == V{true, true, true, true, true, false});
+    // The copa's half turn right and back: two steps each way, 250 and 260 degrees of foot turns.
+    CHECK(pivot_steps(turning({0, -80, -170, -10, 170, 90})) == V{false, true, true, false, true, true});
+    // The cumbia: out 90 on 1, back on 3 and the other foot out on 5 (the body turns a quarter,
+    // 180 degrees of foot turns), back on 7: no pivot.
+    CHECK(pivot_steps(turning({90, 0, -90, -90, 0, 90})) == V(6, false));
+    // The diagonal's swivels: 45 degrees one way, two steps the other, ...
+    CHECK(pivot_steps(turning({-45, 45, 45, -45, -45, 45, 45, -45})) == V(8, false));
+    // The thresholds: each step of the run turns at least kPivotStepDegrees, the run in all
+    // twice kPivotRunDegrees.
+    CHECK(pivot_steps(turning({kPivotStepDegrees - 1, 150, 150})) == V{false, true, true});
+    CHECK(pivot_steps(turning({kPivotStepDegrees, 150, 150})) == V{true, true, true});
+    CHECK(pivot_steps(turning({120, 2 * kPivotRunDegrees - 120 - 1})) == V{false, false});
+    CHECK(pivot_steps(turning({120, 2 * kPivotRunDegrees - 120})) == V{true, true});
+    // The turn is the wrapped f0 -> f1: a foot turning from 170 to -170 degrees turns 20, not -340.
+    Footstep s;
+    s.f0.yaw = 170 * kDeg, s.f1.yaw = -170 * kDeg;
+    CHECK(foot_turn(s) / kDeg == doctest::Approx(20));
+    CHECK(pivot_steps(DancerFootplan{}).empty());
+}
+
+TEST_CASE("pivots in a converted plan: the basic has none") {
+    const DancePlan plan = make_plan({{"Mambo", test::mambo(), "Mambo_P", test::mambo_p()}});
+    const FootplanResult r = make_footplans(plan, steady(120, 8), {});
+    for (const DancerFootplan* d : {&r.footplan.leader, &r.footplan.partner}) {
+        const std::vector<bool> p = pivot_steps(*d);
+        CHECK(p.size() == d->steps.size());
+        CHECK(std::none_of(p.begin(), p.end(), [](bool b) { return b; }));
+    }
 }

@@ -58,6 +58,23 @@ struct Footplan {
     DancerFootplan partner;
 };
 
+// Turn steps. A spin, or any turn danced over several steps, is a run of steps that each turn
+// the active foot a good deal the same way; salsa dancers dance them as pivots on the ball of the
+// foot (down on the ball, turning on it with the heel up), not as flat feet swivelled in the air.
+// A step is a pivot when it belongs to a run of consecutive steps that each turn their foot at
+// least kPivotStepDegrees the same way (f0 to f1, wrapped) and that turns the dancer at least
+// kPivotRunDegrees in all (its feet's turns add up to twice that). So every step of a spin, of a
+// cross-body lead's or an enchufla's half turn, of the copa's half turns is a pivot; the cumbia's
+// turned-out steps (a quarter turn of the body, then back) and the diagonal's swivels are not.
+// Computed from the placements alone: a footplan read back from its CSV file has the same pivots.
+constexpr double kPivotStepDegrees = 45;
+constexpr double kPivotRunDegrees = 120;
+
+// The active foot's turn in step `s` (radians, f0 to f1, wrapped to (-pi, pi]).
+double foot_turn(const Footstep& s);
+// One flag per step of `plan.steps`: the step is a pivot (see above).
+std::vector<bool> pivot_steps(const DancerFootplan& plan);
+
 // The active foot's placement in the support foot's frame (origin at the support, +X along
 // its heading, +Z to its right, yaw relative to its yaw): how a danceplan writes a step.
 FootPlacement relative_to(const FootPlacement& support, const FootPlacement& p);
