@@ -1,8 +1,9 @@
 -- The salsa repertoire (issue 17): media/salsa lints clean, every generated plan obeys its rules
 -- (1000 seeds on the default song), and the default plan is varied: no leader move over 30 % of
 -- the moves, at least 10 different ones, the hands joined far less than all the time, and the
--- partner's choice varying where a move has several Matches; the two variety goals hold for
--- nearly every seed.
+-- partner's choice varying where a move has several Matches (every Match is chosen in some
+-- plan); the two variety goals hold for nearly every one of 1000 seeds; the footplans mark the
+-- turning moves' steps, and only theirs, as pivots.
 local danceplan = require "danceplan"
 local pipeline = require "duet.pipeline"
 local d = pipeline.defaults()
@@ -39,14 +40,14 @@ assert(joined <= 0.75, "the hands are not joined all the time")
 
 local partner_for = {}  -- leader move -> set of partner moves danced with it
 local worst_share, fewest = 0, math.huge
-local varied = 0  -- of seeds 1..200: plans meeting both goals (top move <= 30 %, >= 10 moves)
+local varied = 0  -- plans meeting both goals (top move <= 30 %, >= 10 moves)
 for seed = 1, 1000 do
   local plan = danceplan.generate { song = song, rules = rules, moves = moves, seed = seed }
   local found = plan:check(rules, moves)
   assert(#found == 0, ("seed %d: the plan leaves the rules: %s"):format(seed, tostring(found[1] and found[1].message)))
   local sh, n = stats(plan)
   worst_share, fewest = math.max(worst_share, sh), math.min(fewest, n)
-  if seed <= 200 and sh <= 0.30 and n >= 10 then varied = varied + 1 end
+  if sh <= 0.30 and n >= 10 then varied = varied + 1 end
   for beat in plan:beats() do
     if beat.leader and beat.partner and beat.leader.move_beat == 1 then
       local set = partner_for[beat.leader.move] or {}
@@ -58,13 +59,19 @@ end
 print(("1000 seeds: every plan obeys the rules; the top move's share at most %.0f %%, at least %d different moves")
   :format(100 * worst_share, fewest))
 -- The goals hold for nearly every seed, not only the default one: the rules' graph and
--- combinations spread the choices (media/salsa/rules.xml). All 200 when written (before: 86 %).
-print(("seeds 1-200: %.1f %% of the plans have no move over 30 %% and at least 10 different ones"):format(varied / 2))
-assert(varied >= 194, "at least 97 % of 200 seeds meet both variety goals")
-for _, m in ipairs { "PartnerRightTurn", "SuzieQ", "TurnRight" } do
-  local n = 0
-  for _ in pairs(partner_for[m] or {}) do n = n + 1 end
-  assert(n >= 2, m .. ": the partner's choice varies between its Matches")
+-- combinations spread the choices (media/salsa/rules.xml). All 200 of seeds 1-200 when written
+-- (before: 86 %); all 1000 now.
+print(("seeds 1-1000: %.1f %% of the plans have no move over 30 %% and at least 10 different ones"):format(varied / 10))
+assert(varied >= 990, "at least 99 % of 1000 seeds meet both variety goals")
+-- The partner's choice varies where the Matches allow: every Match of every leader move danced
+-- is chosen in some plan.
+for _, m in ipairs(rules:moves()) do
+  local matches = rules:matches(m)
+  if #matches >= 2 and partner_for[m] then
+    for _, p in ipairs(matches) do
+      assert(partner_for[m][p], m .. ": its Match " .. p .. " is never chosen in 1000 plans")
+    end
+  end
 end
 -- The couple comes back: every place change ends at the same spot, so place changes no longer add
 -- up (mixed, they had drifted the couple a median 64 cm by the end of the plan, 128 cm at the 90th
@@ -105,4 +112,44 @@ print(("seeds 1-100: the couple ends within 2 cm of where it started in %d %%; n
   :format(home, farthest))
 assert(home >= 95, "the couple comes back by the end of the plan")
 assert(farthest <= 100, "place changes do not add up: the couple stays within a metre of its start")
+-- The turn steps are marked as pivots on the ball of the foot (duet/footplan.h, for synthesis):
+-- every move that spins or turns a half turn has them, the basics and the shines none. Each
+-- leader move with each of its Matches as a one-move plan, as tests/lua/synthesis_salsa_moves.lua.
+local turning = { TurnRight = true, HookTurn = true, CrossBodyLead = true, Enchufla = true, DileQueNo = true,
+  PartnerRightTurn_P = true, PartnerLeftTurn_P = true, HookTurn_P = true, InsideTurn_P = true, OutsideTurn_P = true,
+  Copa_P = true, CrossBodyLead_P = true, Enchufla_P = true, DileQueNo_P = true }
+local pivots = {}  -- move -> pivot steps seen
+-- One 8-count move, then standing: twelve beats at 180 bpm.
+local writer = require("midi").new { ppq = 480 }
+writer:tempo(0, 180)
+writer:meter(0, 4, 4)
+writer:note(1, 1, 0, 480 * 12, 60, 90)
+local song_path = os.tmpname()
+writer:save(song_path)
+local bar_and_a_half = require("midi").load(song_path)
+os.remove(song_path)
+for _, m in ipairs(rules:moves()) do
+  for _, p in ipairs(rules:matches(m)) do
+    for seed = 1, 200 do
+      local plan = danceplan.generate { song = bar_and_a_half, rules = rules, moves = moves, seed = seed, first = m }
+      local b = plan:beat(1)
+      if b.partner and b.partner.move == p then
+        local fl, fp = stepspace.footplans(plan, bar_and_a_half)
+        for _, fplan in ipairs { fl, fp } do
+          for _, st in ipairs(fplan:steps()) do
+            if st.move == m or st.move == p then
+              pivots[st.move] = (pivots[st.move] or 0) + (st.pivot and 1 or 0)
+            end
+          end
+        end
+        break
+      end
+    end
+  end
+end
+for move, n in pairs(pivots) do
+  if turning[move] then assert(n > 0, move .. ": its turn steps are not marked as pivots")
+  else assert(n == 0, move .. ": " .. n .. " steps marked as pivots in a move that does not turn") end
+end
+for move in pairs(turning) do assert(pivots[move], move .. ": not danced in any one-move plan") end
 print("danceplan_salsa_repertoire: ok")
