@@ -367,7 +367,7 @@
 </Move>
 <!-- enchufla: 1 L forward, 2 R replace a little to his left, 3 L 45 cm out to his left, out of her way, opening 30 degrees to the right;
      she passes him right shoulder to right shoulder on 4-5 (his right leg stands off her line from 2 on: before, it swung across
-     her path on 4 and their legs came 0.3 cm apart); 5 R back behind the left, 6 L around, a half turn right, 7 R close: they
+     her path on 4 and their legs came 0.3 cm apart); 5 R back, behind and to the right of the left (clear of it), 6 L around, a half turn right, 7 R close: they
      change places, he ending where the cross-body lead leaves him (so that any place change after it brings them back) -->
 <Move Type="Enchufla" SizeX="20" SizeZ="20" Beats="8">
 <Step Foot="0" DirX="1" DirZ="-1" Rot="0" Beat="1">
@@ -379,11 +379,11 @@
 <Step Foot="0" DirX="-1" DirZ="-1" Rot="-15" Beat="3">
 <Override X="6.8" Z="44.8" />
 </Step>
-<Step Foot="1" DirX="-1" DirZ="-1" Rot="-30" Beat="5">
-<Override X="13.7" Z="3.7" />
+<Step Foot="1" DirX="-1" DirZ="1" Rot="-30" Beat="5">
+<Override X="19.9" Z="11.5" />
 </Step>
 <Step Foot="0" DirX="1" DirZ="-1" Rot="-120" Beat="6">
-<Override X="34.2" Z="9.2" />
+<Override X="32" Z="25.4" />
 </Step>
 <Step Foot="1" DirX="0" DirZ="1" Rot="0" Beat="7">
 <Override X="0" Z="20" />
