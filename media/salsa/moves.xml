@@ -6,7 +6,7 @@
   hands are held where.
 
   The first six leader moves and their partner moves are the thesis' appendix 9 moves file
-  (../shared/fixtures/seed/moves.xml) as printed, with three fixes:
+  (../shared/fixtures/seed/moves.xml) as printed, with two fixes:
   - Cumbia beats 2 and 6 and Cumbia_P beats 2 and 6: as printed, their Dir signs (Cumbia: (1,-1)
     and (1,1)) put the weight-change step on the wrong side of the foot that just turned 90
     degrees, so each Cumbia travelled 140 cm backwards. With the signs flipped ((-1,1) and
@@ -15,9 +15,6 @@
     of it in one step (the footplans would turn it 2 degrees the other way) and the move ended at
     -358. Here it is the spin of the other turns below: 1-and-2-and-3, each foot turning 150 degrees
     at most a step, ending at -360. TurnRight_P (no rule matches it) spins the same way on 5-and-6-and-7.
-  - Pasito_P beat 4: as printed, the left foot closed 10 cm (SizeZ) beside the right, not 20 as the
-    leader's Pasito does, so the move ended with her feet 10 cm apart and the footplans took that
-    drift out over its steps. Here it closes 20 cm beside it (Override, as the leader's beat 4).
 
   A spin of 360 degrees over one count of three is several steps, on the beats and the "and"s
   between them, each turning its foot at most 150 degrees (lint refuses more than 180: the
@@ -575,7 +572,6 @@
 <Override X="20" Z="10" />
 </Step>
 <Step Foot="0" DirX="0" DirZ="-1" Rot="0" Beat="4">
-<Override X="0" Z="20" />
 </Step>
 <Step Foot="1" DirX="1" DirZ="-1" Rot="0" Beat="5">
 </Step>

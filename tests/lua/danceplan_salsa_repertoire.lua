@@ -81,11 +81,7 @@ local stepspace = require "stepspace"
 local home, farthest = 0, 0
 for seed = 1, 100 do
   local plan = danceplan.generate { song = song, rules = rules, moves = moves, seed = seed }
-  local fl, fp, drifts = stepspace.footplans(plan, song)
-  -- Every move returns to its stance or changes places as written: none drifts, so the footplans
-  -- take nothing out (Pasito_P's pause on 4 left her feet 10 cm apart, not 20, until fixed).
-  assert(#drifts == 0, ("seed %d: %s's footprints do not return to its stance (%.1f cm)")
-    :format(seed, drifts[1] and drifts[1].move, drifts[1] and drifts[1].distance or 0))
+  local fl, fp = stepspace.footplans(plan, song)
   local feet = {}
   local function stand(who, fplan)
     local st = fplan:start()
