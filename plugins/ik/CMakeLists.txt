@@ -9,6 +9,7 @@ add_library(duet_ik_core STATIC
   blend.cpp
   hands.cpp
   turn_lift.cpp
+  clearance.cpp
 )
 target_link_libraries(duet_ik_core PUBLIC libduet)
 target_include_directories(duet_ik_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GLM_INCLUDE_DIR})

@@ -2,6 +2,7 @@
 #include "hands.h"
 
 #include "arm.h"
+#include "clearance.h"
 #include "swivel_limits.h"
 #include "turn_lift.h"
 
@@ -38,6 +39,13 @@ constexpr double kLetGoSpeed = 4;              // 1/s: how fast it lets go or ta
 constexpr double kFingerBias = 20;             // cm (joined_goals)
 constexpr double kFingerSpeed = 6;             // rad/s: the most a joined hand's goal turns its fingers (joined_goals)
 constexpr double kElbowClear = 22;             // cm from the other dancer's trunk axis a joined arm's elbow keeps (its 12 cm + 5 + 5)
+constexpr double kFreeKeep = kClearance + 5;   // cm from a body's surface where a free arm's push begins (clearance.h)
+constexpr double kFreeMostPush = 20;           // cm: a free arm's push flattens out toward this (an arm deep in the other is the example's, not bent away)
+constexpr double kFreePushSpeed = 300;         // cm/s: the most a free arm's push changes (5 cm a frame at 60 fps)
+constexpr double kFreeElbowRadius = 5;         // cm: an elbow nearer its shoulder-wrist line turns as if this far (arm_turn)
+constexpr double kFreeTurnSpeed = 10;          // rad/s: the most a free arm's turn at the shoulder changes (an elbow 28 cm out: 2.8 cm a frame)
+constexpr int kFreeRounds = 3;                 // rounds of a free arm's push (clear_free_arm)
+constexpr double kFreeSoft = 3;                // cm of intrusion over which it softens in (the arm ends >= 6.5 cm out)
 constexpr double kContactClear = 25;           // cm from either trunk's axis a joined pair's contact keeps
 constexpr double kLiftRamp = 0.35;             // s: how long held hands take to rise over a turner's head (turn_lift.h)
 constexpr double kLiftSettle = 0.2;            // s: and are down this long before a hold's blend window
@@ -223,6 +231,11 @@ struct Hand {
     int hold_frame = -10;            // the last frame this hand held a body point ...
     double hold = 1;                 // ... and how firmly (1 = held, 0 = let go: out of reach)
     glm::dvec3 other_trunk[2] = {glm::dvec3(0.0), glm::dvec3(0.0)};  // the other dancer's hips and neck this frame
+    int blend_frame = -10;           // the last frame this arm was blended toward a solve ...
+    double blend_weight = 0;         // ... and by how much
+    int free_frame = -10;            // the last frame this arm was kept clear of the other (clear_free_arm) ...
+    glm::dvec3 free_push[2] = {glm::dvec3(0.0), glm::dvec3(0.0)};  // ... its wrist's and elbow's push then ...
+    glm::dquat free_turn{1, 0, 0, 0};  // ... and the arm's turn (in the shoulder's parent's frame)
     int finger_frame = -10;          // the last frame this hand was joined ...
     glm::dvec3 finger_axis{0.0};     // ... and its goal's finger direction then
 };
@@ -251,6 +264,7 @@ struct ArmIK {
     bool has_clavicle = false;
     bool has_hand = false;
     glm::dvec3 wrist{0.0};  // where the wrist ends (the target when reached)
+    glm::dvec3 elbow_at{0.0};  // and where the elbow ends
     bool reached = false;
 };
 
@@ -438,6 +452,7 @@ ArmIK solve_hand(Hand& h, const glm::dvec3& target, const HandGoal* goal, double
     if (goal) hand_rotation(m, *goal, shoulder_world, r);
     r.parent_world = parent_world;
     r.wrist = a.wrist;
+    r.elbow_at = a.elbow;
     r.reached = a.reached;
     return r;
 }
@@ -603,6 +618,7 @@ glm::dvec3 closed_contact(const Hand& hl, const Hand& hp) {
 // Slerps frame f's shoulder, elbow (and hand) toward the IK solution by `weight`.
 void blend_into(Hand& h, int f, const ArmIK& ik, double weight, HandsReport& report) {
     ++report.solved_arms;
+    h.blend_frame = f, h.blend_weight = weight;
     report.short_of_target += !ik.reached;
     auto blend = [&](int joint, glm::dquat target) {
         glm::dquat& q = h.motion->rotation(f, joint);
@@ -725,6 +741,97 @@ glm::dvec3 head_point(const Body& b, const WorldPose& w) {
     return w.positions[size_t(b.head)] + w.orientations[size_t(b.head)] * b.head_centre;
 }
 
+// The turn at the shoulder s that moves an arm (elbow e, wrist w) so that its wrist goes toward
+// w + push (the shortest arc: the wrist keeps its distance from the shoulder) and then, about
+// the shoulder-wrist line, its elbow toward e + elbow_push.
+glm::dquat arm_turn(const glm::dvec3& s, const glm::dvec3& e, const glm::dvec3& w, const glm::dvec3& push,
+                    const glm::dvec3& elbow_push) {
+    const glm::dquat first = aim_rotation(w - s, w + push - s);
+    const glm::dvec3 axis = unit_or(first * (w - s), glm::dvec3(0.0)), from = off_axis(first * (e - s), axis);
+    const double r = glm::length(from);
+    if (r < 1e-6) return first;
+    // The elbow push's share along the elbow's circle, as an angle (a push straight through the
+    // line turns the elbow by none, not half a turn either way); at most a quarter turn.
+    const double along = glm::dot(elbow_push, glm::cross(axis, from / r));
+    const double angle = std::clamp(along / std::max(r, kFreeElbowRadius), -kPi / 2, kPi / 2);
+    return glm::normalize(glm::angleAxis(angle, axis) * first);
+}
+
+// Rotation `from` turned toward `to` by at most `step` radians.
+glm::dquat turn_toward(const glm::dquat& from, glm::dquat to, double step) {
+    if (glm::dot(from, to) < 0) to = -to;
+    const double angle = 2 * std::acos(std::min(1.0, glm::dot(from, to)));
+    return angle <= step ? to : glm::normalize(glm::slerp(from, to, step / angle));
+}
+
+// How a joined arm's solved forearm must move its wrist to keep out of the other dancer's
+// trunk (clearance.h; as a free arm's push, without its soft cap or pace: the contact's own
+// pace, kMaxContactSpeed, keeps it from jumping).
+glm::dvec3 forearm_push(const ArmIK& ik, const Hand& h) {
+    const Capsule trunk{h.other_trunk[0], h.other_trunk[1], kTrunkRadius};
+    const glm::dvec3 away = unit_or(horizontal(shoulder_of(h) - h.other_trunk[0]), {1, 0, 0});
+    return wrist_push(ik.elbow_at, ik.wrist, trunk, kFreeKeep, kFreeSoft, away);
+}
+
+// `from` moved toward `to` by at most `step`.
+glm::dvec3 step_toward(const glm::dvec3& from, const glm::dvec3& to, double step) {
+    const glm::dvec3 d = to - from;
+    const double len = glm::length(d);
+    return len <= step ? to : from + d * (step / len);
+}
+
+// An arm not held at full weight (free, or blending into or out of a hold) kept out of the
+// other dancer's trunk and head (clearance.h). The arm turns as a whole at the shoulder, its
+// elbow as animated: first so that its wrist takes its push (the shortest arc), then about the
+// shoulder-wrist line so that the elbow takes its own. No bend changes, so no elbow bends the
+// wrong way or leaves its hinge, and a straight arm has no swivel to flip. No intrusion, no
+// change; the pushes grow from nothing and change at most kFreePushSpeed, so the arm never
+// pops; `share` (1 - the weight it was blended toward a hold with) fades it into a hold.
+// Frame f's arm in `pose` (as blended) moves, and the pose with it.
+void clear_free_arm(Hand& h, int f, double share, const Body& other, const WorldPose& other_pose, WorldPose& pose) {
+    const ArmModel& m = h.model;
+    const auto& p = pose.positions;
+    const glm::dvec3 s = p[m.arm.shoulder], e0 = p[m.arm.elbow], w0 = p[m.arm.wrist];
+    const glm::dvec3 t0 = other_pose.positions[size_t(other.hips)], t1 = other_pose.positions[size_t(other.neck)];
+    const glm::dvec3 away = unit_or(horizontal(s - t0), {1, 0, 0});
+    const Capsule trunk{t0, t1, kTrunkRadius};
+    const bool has_head = other.head >= 0;
+    const glm::dvec3 c = has_head ? head_point(other, other_pose) : t1;
+    const Capsule head{c, c, kHeadRadius};
+    const glm::dvec3 side = unit_or(horizontal(s - c), away);
+    // The pushes of the arm as it is, then again of the arm as turned (a turn at the shoulder
+    // moves the forearm's nearest point less than the wrist): a few rounds bring it out.
+    glm::dvec3 push(0.0), elbow_push(0.0), e = e0, w = w0;
+    for (int round = 0; round < kFreeRounds; ++round) {
+        glm::dvec3 dw = wrist_push(e, w, trunk, kFreeKeep, kFreeSoft, away), de = point_push(e, trunk, kFreeKeep, kFreeSoft, away);
+        if (has_head) dw += wrist_push(e, w, head, kFreeKeep, kFreeSoft, side), de += point_push(e, head, kFreeKeep, kFreeSoft, side);
+        if (glm::dot(dw, dw) + glm::dot(de, de) < 1e-12) break;
+        push += dw, elbow_push += de;
+        const glm::dquat turn = arm_turn(s, e0, w0, soft_cap(push, kFreeMostPush), soft_cap(elbow_push, kFreeMostPush));
+        e = s + turn * (e0 - s), w = s + turn * (w0 - s);
+    }
+    // The pushes change at most kFreePushSpeed from the last frame's (an arm the example sweeps
+    // through the other is pushed out over a few frames, and let back as slowly).
+    const double step = kFreePushSpeed * h.motion->frame_time;
+    const bool continuing = h.free_frame == f - 1;
+    push = step_toward(continuing ? h.free_push[0] : glm::dvec3(0.0), soft_cap(push, kFreeMostPush), step);
+    elbow_push = step_toward(continuing ? h.free_push[1] : glm::dvec3(0.0), soft_cap(elbow_push, kFreeMostPush), step);
+    h.free_push[0] = push, h.free_push[1] = elbow_push, h.free_frame = f;
+    // And the turn itself (in the shoulder's parent's frame, which moves with the body) changes
+    // at most kFreeTurnSpeed: near the shoulder a wrist's push is a large turn.
+    const int parent = h.motion->skeleton.joints[size_t(m.arm.shoulder)].parent;
+    const glm::dquat parent_world = parent >= 0 ? pose.orientations[size_t(parent)] : glm::dquat(1, 0, 0, 0);
+    glm::dquat local = glm::normalize(glm::inverse(parent_world) * arm_turn(s, e0, w0, push, elbow_push) * parent_world);
+    if (continuing) local = turn_toward(h.free_turn, local, kFreeTurnSpeed * h.motion->frame_time);
+    h.free_turn = local;
+    if (std::abs(local.w) > 1 - 1e-12) return;
+    glm::dquat& now = h.motion->rotation(f, m.arm.shoulder);
+    const glm::dquat q = glm::normalize(local * now);
+    now = share >= 1 ? q : glm::normalize(glm::slerp(now, glm::dot(now, q) < 0 ? -q : q, share));
+    refresh_arm(*h.motion, f, m, pose);
+    if (h.elbow_frame == f) h.elbow_dir = unit_or(pose.positions[m.arm.elbow] - s, h.elbow_dir);
+}
+
 // Where a joined pair's contact rises to over a turning dancer: above its head's top (a
 // kHeadRadius ball) by kLiftAbove, kLiftToward toward the other dancer's neck.
 glm::dvec3 over_head(const Body& turner, const WorldPose& tp, const Body& other, const WorldPose& op) {
@@ -742,25 +849,7 @@ double joined_weight(const std::vector<HandSpan>& spans, double t, double blend)
 
 // The closest distance between segments [p0, p1] and [q0, q1].
 double segment_distance(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& q0, const glm::dvec3& q1) {
-    glm::dvec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-    double a = glm::dot(d1, d1), e = glm::dot(d2, d2), f = glm::dot(d2, r);
-    double s = 0, t = 0;
-    if (a < 1e-12 && e < 1e-12) return glm::length(r);
-    if (a < 1e-12) {
-        t = std::clamp(f / e, 0.0, 1.0);
-    } else {
-        double c = glm::dot(d1, r);
-        if (e < 1e-12) {
-            s = std::clamp(-c / a, 0.0, 1.0);
-        } else {
-            double b = glm::dot(d1, d2), den = a * e - b * b;
-            s = den > 1e-12 ? std::clamp((b * f - c * e) / den, 0.0, 1.0) : 0.0;
-            t = (b * s + f) / e;
-            if (t < 0) t = 0, s = std::clamp(-c / a, 0.0, 1.0);
-            else if (t > 1) t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
-        }
-    }
-    return glm::length(p0 + s * d1 - (q0 + t * d2));
+    return capsule_distance(p0, p1, {q0, q1, 0});
 }
 
 // The report's clearance figures for one frame: does an arm segment (upper arm, forearm) come
@@ -1081,6 +1170,16 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
                 if (short_l >= short_p) ip = solve_hand(hp, il.wrist + off[0] - off[1], gp, w, o);
                 else il = solve_hand(hl, ip.wrist + off[1] - off[0], gl, w, o);
             }
+            // A forearm through the other's trunk (the contact clear of both trunks, the elbow
+            // clear of the other's, the segment between them not): the contact moves out by
+            // the forearms' pushes (clearance.h) and both arms are solved again.
+            if (grip != Grip::Closed && o.clear_bodies) {
+                const glm::dvec3 push = forearm_push(il, hl) + forearm_push(ip, hp);
+                if (glm::dot(push, push) > 1e-12) {
+                    contact += w * push;
+                    il = solve_hand(hl, contact - off[0], gl, w, o), ip = solve_hand(hp, contact - off[1], gp, w, o);
+                }
+            }
             if (leaned[0]) il.clavicle = clavicle[0], il.has_clavicle = true;
             if (leaned[1]) ip.clavicle = clavicle[1], ip.has_clavicle = true;
             hl.contact = contact, hl.contact_frame = f;
@@ -1088,11 +1187,19 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
             blend_into(hp, f, ip, w, report);
             if (w >= 1) held.push_back({int(&hl - hands), int(&hp - hands), {goal[0].along, goal[1].along}, grip});
         }
-        for (int i = 0; i < 4; ++i)
-            if (hands[i].has_model) measure_elbow(hands[i].model, *hands[i].motion, f, report);
         // The poses as they now are (only the arms changed).
         for (int i = 0; i < 4; ++i)
             if (hands[i].has_model) refresh_arm(*hands[i].motion, f, hands[i].model, pose[i / 2]);
+        // Arms not held at full weight out of the other dancer's body (a hand on a body point
+        // is where the hold puts it).
+        for (int i = 0; o.clear_bodies && i < 4; ++i) {
+            Hand& h = hands[i];
+            const double free = h.blend_frame == f ? 1 - h.blend_weight : 1;
+            if (h.has_model && free > 0 && !(h.active && !h.target.opposite))
+                clear_free_arm(h, f, free, bodies[1 - i / 2], pose[1 - i / 2], pose[i / 2]);
+        }
+        for (int i = 0; i < 4; ++i)
+            if (hands[i].has_model) measure_elbow(hands[i].model, *hands[i].motion, f, report);
         measure_clearance(hands, bodies, pose, report);
         if (!any_active || held.empty()) continue;
         const WorldPose &a = pose[0], &b = pose[1];

@@ -632,8 +632,39 @@ TEST_CASE("hands: joined arms keep clear of the other dancer's trunk") {
         // (This trunk ends 20 cm under the shoulders: the arms come over its end.)
         if (!clear) CHECK(nearest < 12);  // the case: an arm through the 12 cm trunk
         else {
-            CHECK(nearest > 12);
+            // Off the trunk's surface (12 cm) by most of the 5 cm: the forearm's push moves the
+            // contact out (12.4 cm without it).
+            CHECK(nearest > 16);
             CHECK(r.short_of_target == 0);
         }
     }
+}
+
+TEST_CASE("hands: a free arm swinging into the other's trunk is pushed out of it, without popping") {
+    // No hold: her trunk stands where his right arm swings (the example's arm knows nothing of her).
+    int near[2] = {0, 0};
+    double step[2] = {0, 0}, nearest[2] = {INFINITY, INFINITY};
+    for (bool clear : {false, true}) {
+        Motion l = dancer(false, 240), p = dancer(true, 240);
+        for (auto& r : p.root_positions) r.x = 40, r.z = 24;
+        HandsOptions o;
+        o.clear_bodies = clear;
+        HandsReport r = join_hands(l, p, PlanKeys{}, o);
+        near[clear] = r.near_other_trunk_frames;
+        WorldPose prev = l.world_pose(0);
+        for (int f = 1; f < 240; ++f) {
+            WorldPose a = l.world_pose(f), b = p.world_pose(f);
+            for (int j : {6, 7}) step[clear] = std::max(step[clear], glm::length(a.positions[j] - prev.positions[j]));
+            for (auto [s, e] : {std::pair{5, 6}, std::pair{6, 7}})
+                nearest[clear] = std::min(nearest[clear], closest(a.positions[s], a.positions[e], b.positions[0], b.positions[1]));
+            prev = std::move(a);
+        }
+        MESSAGE("clear " << clear << ": " << r.near_other_trunk_frames << " frames near her trunk, his right arm within "
+                         << nearest[clear] << " cm of its axis, largest step of elbow or wrist " << step[clear] << " cm");
+    }
+    CHECK(nearest[0] < 12);      // the case: his arm through her 12 cm trunk
+    CHECK(near[0] > 40);
+    CHECK(near[1] == 0);         // kept 5 cm off it
+    CHECK(nearest[1] > 17);
+    CHECK(step[1] <= step[0] + 5);  // the push's own pace (kFreePushSpeed)
 }
