@@ -47,8 +47,9 @@ constexpr double kFreeTurnSpeed = 10;          // rad/s: the most a free arm's t
 constexpr int kFreeRounds = 3;                 // rounds of a free arm's push (clear_free_arm)
 constexpr double kFreeSoft = 3;                // cm of intrusion over which it softens in (the arm ends >= 6.5 cm out)
 constexpr double kContactClear = 25;           // cm from either trunk's axis a joined pair's contact keeps
-constexpr double kLiftRamp = 0.35;             // s: how long held hands take to rise over a turner's head (turn_lift.h)
+constexpr double kLiftRamp = 0.45;             // s: how long held hands take to rise over a turner's head (turn_lift.h)
 constexpr double kLiftSettle = 0.2;            // s: and are down this long before a hold's blend window
+constexpr double kLiftFollow = 20;             // rad/s: the spring the lift follows its schedule and the head with (turn_lift.h)
 constexpr double kLiftAbove = 15;              // cm: how far over the top of the turner's head the contact rises
 constexpr double kLiftToward = 8;              // cm: and how far toward the other dancer (the hand circles above her head)
 constexpr double kSwivelSpeed = 3.0;            // rad/s: the most the limits' share of the swivel changes (about 1.5 cm of elbow a frame at 60 fps)
@@ -236,6 +237,7 @@ struct Hand {
     int free_frame = -10;            // the last frame this arm was kept clear of the other (clear_free_arm) ...
     glm::dvec3 free_push[2] = {glm::dvec3(0.0), glm::dvec3(0.0)};  // ... its wrist's and elbow's push then ...
     glm::dquat free_turn{1, 0, 0, 0};  // ... and the arm's turn (in the shoulder's parent's frame)
+    LiftFollower lift{kLiftFollow};  // a (leader's) joined hand's lift over a turner's head, smoothed (turn_lift.h)
     int finger_frame = -10;          // the last frame this hand was joined ...
     glm::dvec3 finger_axis{0.0};     // ... and its goal's finger direction then
 };
@@ -1124,7 +1126,11 @@ HandsReport join_hands(Motion& leader, Motion& partner, const PlanKeys& keys, co
                         over += turner_lift[d] * over_head(bodies[d], pose[d], bodies[1 - d], pose[1 - d]);
                     }
                 const double most = std::max(turner_lift[0], turner_lift[1]);
-                if (most > 0) contact = lifted_contact(contact, over / (turner_lift[0] + turner_lift[1]), most);
+                // The lift smoothed (turn_lift.h): its schedule's, the head's own (a spinning
+                // turner's head circles its axis) and a changing turner's accelerations.
+                glm::dvec3 raise(0.0);
+                if (most > 0) raise = lifted_contact(contact, over / (turner_lift[0] + turner_lift[1]), most) - contact;
+                contact += hl.lift.follow(raise, f, leader.frame_time);
             }
             // Neither arm reaches through a body (the contact out of both trunks).
             const glm::dvec3 trunks[2][2] = {{hp.other_trunk[0], hp.other_trunk[1]}, {hl.other_trunk[0], hl.other_trunk[1]}};

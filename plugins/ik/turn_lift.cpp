@@ -76,4 +76,15 @@ glm::dvec3 lifted_contact(const glm::dvec3& contact, const glm::dvec3& over, dou
     return r;
 }
 
+glm::dvec3 LiftFollower::follow(const glm::dvec3& wanted, int f, double dt) {
+    if (frame != f - 1) {
+        x = wanted, v = glm::dvec3(0.0);
+    } else {  // semi-implicit Euler: stable for omega dt < 2
+        v += dt * (omega * omega * (wanted - x) - 2 * omega * v);
+        x += dt * v;
+    }
+    frame = f;
+    return x;
+}
+
 } // namespace duet::ik

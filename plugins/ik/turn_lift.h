@@ -32,4 +32,15 @@ std::vector<double> turn_lift(const std::vector<double>& turning, const std::vec
 // the turner's face, not through it.
 glm::dvec3 lifted_contact(const glm::dvec3& contact, const glm::dvec3& over, double lift);
 
+// A critically damped follower (a spring of `omega` rad/s) of a wanted offset: held hands rise
+// over a turner's head and go round it without the schedule's and the head's own
+// accelerations (the head of a spinning dancer circles its axis). Not followed the frame
+// before: it starts at the wanted offset (at rest), so a lift of 0 stays 0 exactly.
+struct LiftFollower {
+    double omega = 20;
+    int frame = -10;
+    glm::dvec3 x{0.0}, v{0.0};
+    glm::dvec3 follow(const glm::dvec3& wanted, int f, double dt);
+};
+
 } // namespace duet::ik

@@ -579,11 +579,12 @@ TEST_CASE("hands: turning under the arm, the held hands go over the turner's hea
         CHECK(r.short_of_target == 0);
         CHECK(r.contact_within_2cm == 1.0);
         // The contact follows her round: mid-turn the joined palms are over her head, within
-        // 15 cm of its axis, whichever way she faces.
+        // 22 cm of its axis, whichever way she faces (15 before the lift was smoothed: the
+        // follower's spring, turn_lift.h, lags the spinning wrists' midpoint by about 0.1 s).
         for (int f = 140; f <= 160; f += 5) {
             WorldPose a = c.leader.world_pose(f), b = c.partner.world_pose(f);
             glm::dvec3 palm = palm_point(c.leader, a, 4, 0.8), head = b.positions[b.positions.size() - 1];
-            CHECK(std::hypot(palm.x - head.x, palm.z - head.z) < 15);
+            CHECK(std::hypot(palm.x - head.x, palm.z - head.z) < 22);
             CHECK(palm.y > head.y + 20);
         }
     }

@@ -80,3 +80,22 @@ TEST_CASE("turn lift: the contact rises first, then moves across over the head")
     glm::dvec3 low(0, 200, 5);                  // a contact already above the point stays up
     CHECK(lifted_contact(low, over, 1).y == doctest::Approx(200));
 }
+
+TEST_CASE("turn lift: the follower rises to a step without overshoot, and a lift of 0 stays 0") {
+    LiftFollower still{20};
+    for (int f = 0; f < 30; ++f) CHECK(glm::length(still.follow(glm::dvec3(0.0), f, kFrame)) == 0);
+    LiftFollower up{20};
+    CHECK(up.follow({0, 0, 0}, 0, kFrame).y == 0);
+    double last = 0, worst_accel = 0, prev_step = 0;
+    for (int f = 1; f <= 60; ++f) {
+        const double y = up.follow({0, 40, 0}, f, kFrame).y;
+        CHECK(y >= last);   // critically damped: never back down ...
+        CHECK(y <= 40.0);   // ... nor past the wanted height
+        worst_accel = std::max(worst_accel, std::abs((y - last) - prev_step));
+        prev_step = y - last, last = y;
+        if (f == 24) CHECK(y > 39);  // there within 0.4 s
+    }
+    CHECK(worst_accel < 5);  // the step itself is 40 cm in a frame
+    // Not followed the frame before: at the wanted offset at once (the schedule is 0 at a hold's ends).
+    CHECK(up.follow({5, 6, 7}, 100, kFrame).z == 7);
+}
