@@ -48,7 +48,7 @@ constexpr int kFreeRounds = 3;                 // rounds of a free arm's push (c
 constexpr double kFreeSoft = 3;                // cm of intrusion over which it softens in (the arm ends >= 6.5 cm out)
 constexpr double kContactClear = 25;           // cm from either trunk's axis a joined pair's contact keeps
 constexpr double kLiftRamp = 0.45;             // s: how long held hands take to rise over a turner's head (turn_lift.h)
-constexpr double kLiftSettle = 0.2;            // s: and are down this long before a hold's blend window
+constexpr double kLiftSettle = 0.1;            // s: and are down this long before a hold's blend window
 constexpr double kLiftFollow = 20;             // rad/s: the spring the lift follows its schedule and the head with (turn_lift.h)
 constexpr double kLiftAbove = 15;              // cm: how far over the top of the turner's head the contact rises
 constexpr double kLiftToward = 8;              // cm: and how far toward the other dancer (the hand circles above her head)

@@ -32,8 +32,11 @@
 //    shoulder toward the contact by half the shortfall, at most 30 degrees, with the pair's weight.
 // 6. Turns under the arm (turn_lift.h): while a dancer turns with a pair's hands held (palm or
 //    cup), the contact rises over the turner's head and follows it, only while the hold is fully
-//    on. Clear of the bodies: a joined pair's contact keeps 25 cm from both trunks' axes, a
-//    joined elbow 22 cm from the other's (at once); a joined hand's fingers turn at most 6 rad/s.
+//    on, smoothed by a critically damped spring. Clear of the bodies: a joined pair's contact
+//    keeps 25 cm from both trunks' axes, a joined elbow 22 cm from the other's (at once), a joined
+//    forearm out of the other's trunk (the contact moves out); an arm not held at full weight
+//    turns at the shoulder out of the other's trunk and head (clearance.h); a joined hand's
+//    fingers turn at most 6 rad/s.
 #pragma once
 
 #include "blend.h"
@@ -83,7 +86,7 @@ struct HandsOptions {
     bool contact = true;           // palm contact and hand orientation (false: wrist on wrist, as the thesis)
     bool lean = true;              // the clavicles lean toward a partner nearly out of reach (reach with the body)
     bool turns = true;             // held hands rise over a turning dancer's head (turns under the arm)
-    bool clear_bodies = true;      // joined contacts and elbows keep clear of the trunks (false: as reached)
+    bool clear_bodies = true;      // arms keep clear of the bodies, joined or free (false: as reached or animated)
 };
 
 // A hand of a skeleton as the contact model sees it.
