@@ -28,7 +28,7 @@ for _, seed in ipairs { 3, 11 } do
   say("arms near the other's trunk (0.25-0.34 % today, 1.5-2.5 % without the free arms' and the joined forearms' push)", h.near_other_trunk_frames <= 0.006 * h.frames)
   say("arms near the other's head (0.5-0.9 % today)", h.near_head_frames <= 0.015 * h.frames)
   say("no turn under a held hand", h.turn_held_pairs > 0)
-  say("held hands below the turner's head (96.7-100 % today)", h.turn_over_head >= 0.9 * h.turn_held_pairs)
+  say("held hands below the turner's head (100 % today, 96.7-100 % with the lift down 0.2 s before a let-go)", h.turn_over_head >= 0.95 * h.turn_held_pairs)
   for who, m in pairs { leader = leader, partner = partner } do
     local p = ik.popping { motion = m, leader = leader, partner = partner, plan = plan, song = inputs.song }
     print(("seed %d, %s: worst jump at a switch %.2f cm at %.2f s, p99 %.2f cm"):format(seed, who, p.worst_switch, p.worst_time, p.p99))
