@@ -12,10 +12,13 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(TinyGLTF REQUIRED)
 add_library(duet_viewer_core STATIC
   audio.cpp audio_file.cpp quiet_drivers.cpp camera.cpp chart.cpp chart_overview.cpp label_spots.cpp context.cpp couple.cpp encoder.cpp frame_sink.cpp font.cpp footprints.cpp
-  gltf_export.cpp image.cpp mannequin.cpp drawing.cpp render.cpp renderer.cpp scene.cpp window.cpp panel.cpp fluidsynth_loader.cpp)
+  gltf_export.cpp image.cpp mannequin.cpp drawing.cpp render.cpp renderer.cpp scene.cpp window.cpp yuv.cpp panel.cpp fluidsynth_loader.cpp)
 target_link_libraries(duet_viewer_core PUBLIC libduet PkgConfig::VIEWER_DEPS PkgConfig::IMGUI duet_audio_file)
 target_link_libraries(duet_viewer_core PUBLIC ${CMAKE_DL_LIBS})
 target_link_libraries(duet_viewer_core PRIVATE TinyGLTF::TinyGLTF)
 target_include_directories(duet_viewer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${FLUIDSYNTH_INCLUDE_DIRS})
 
 duet_add_plugin(viewer SOURCES plugin.cpp wrap_viewer.cpp LIBS duet_viewer_core)
+# The per-pixel loops of a video frame's colour conversion: -O3 vectorizes them (bench_viewer's
+# yuv420p: about 3x faster than at -O2).
+set_source_files_properties(yuv.cpp PROPERTIES COMPILE_OPTIONS -O3)

@@ -2,6 +2,7 @@
 #include "encoder.h"
 
 #include "duet/error.h"
+#include "yuv.h"
 
 #include <cerrno>
 #include <csignal>
@@ -32,7 +33,7 @@ std::vector<std::string> ffmpeg_arguments(const EncoderOptions& o) {
     std::snprintf(size, sizeof size, "%dx%d", o.width, o.height);
     std::snprintf(rate, sizeof rate, "%.6g", o.fps);
     std::vector<std::string> a = {"-hide_banner", "-loglevel", "error", "-nostdin", "-y",
-                                  "-f", "rawvideo", "-pix_fmt", "rgba", "-s", size, "-framerate", rate, "-i", "pipe:0"};
+                                  "-f", "rawvideo", "-pix_fmt", "yuv420p", "-s", size, "-framerate", rate, "-i", "pipe:0"};
     if (!o.audio.empty()) {
         if (o.audio_from > 0) a.insert(a.end(), {"-ss", std::to_string(o.audio_from)});
         if (o.audio_length >= 0) a.insert(a.end(), {"-t", std::to_string(o.audio_length)});
@@ -127,6 +128,9 @@ Encoder::Encoder(const EncoderOptions& o) : o_(o) {
         throw Error("viewer: cannot run " + o.ffmpeg + ": " + std::strerror(rc) + " (install Debian's ffmpeg)");
     }
     fd_ = fds[1];
+    // A pipe of 1 MB (Linux's usual pipe-max-size) rather than 64 kB: a 1280 x 720 frame goes
+    // through in two writes, not twenty-two. Best effort: where it is refused the default works.
+    fcntl(fd_, F_SETPIPE_SZ, 1 << 20);
     // A dead ffmpeg must surface as an error from write(), not kill the host with SIGPIPE.
     std::signal(SIGPIPE, SIG_IGN);
 }
@@ -141,8 +145,11 @@ Encoder::~Encoder() {
 
 void Encoder::write(const Image& frame) {
     if (frame.width != o_.width || frame.height != o_.height) throw Error("viewer: frame size differs from the video's");
-    const uint8_t* p = frame.rgba.data();
-    size_t left = frame.rgba.size();
+    // Converted here, on the frame sink's thread, while the next frame is drawn: ffmpeg's own
+    // conversion from RGBA cost more, and the pipe carries 1.5 bytes a pixel instead of 4.
+    to_yuv420p(frame, yuv_);
+    const uint8_t* p = yuv_.data();
+    size_t left = yuv_.size();
     while (left > 0) {
         ssize_t n = ::write(fd_, p, left);
         if (n < 0 && errno == EINTR) continue;

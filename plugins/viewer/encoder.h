@@ -1,5 +1,5 @@
-// encoder.h: a video file made by the external ffmpeg program, fed raw RGBA frames on its
-// standard input, with an optional audio file muxed in.
+// encoder.h: a video file made by the external ffmpeg program, fed raw yuv420p frames (yuv.h)
+// on its standard input, with an optional audio file muxed in.
 #pragma once
 
 #include "image.h"
@@ -47,6 +47,7 @@ private:
     EncoderOptions o_;
     pid_t pid_ = -1;
     int fd_ = -1;
+    std::vector<uint8_t> yuv_;  // the frame being written, as yuv420p
 };
 
 } // namespace duet::viewer

@@ -8,6 +8,7 @@
 #include "renderer.h"
 #include "test_support.h"
 #include "scene.h"
+#include "yuv.h"
 
 #include <benchmark/benchmark.h>
 
@@ -96,6 +97,18 @@ void png(benchmark::State& state) {
     state.counters["frames/s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// A frame's conversion to the yuv420p that ffmpeg is fed (encoder.cpp, on the sink's thread).
+void yuv420p(benchmark::State& state) {
+    Image img(1280, 720);
+    for (size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = uint8_t(i * 37 % 251);
+    std::vector<uint8_t> out;
+    for (auto _ : state) {
+        to_yuv420p(img, out);
+        benchmark::DoNotOptimize(out.data());
+    }
+    state.counters["frames/s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 } // namespace
 
 BENCHMARK(frame)
@@ -108,3 +121,4 @@ BENCHMARK(frame)
     ->MinTime(3);
 BENCHMARK(video_10s)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(2);
 BENCHMARK(png)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
+BENCHMARK(yuv420p)->Unit(benchmark::kMillisecond)->MinTime(1);

@@ -4,12 +4,14 @@
 #include "chart.h"
 #include "encoder.h"
 #include "image.h"
+#include "yuv.h"
 #include "plans.h"
 #include "test_support.h"
 
 #include "duet/error.h"
 #include "duet/files.h"
 
+#include <algorithm>
 #include <filesystem>
 
 using namespace duet;
@@ -131,7 +133,7 @@ TEST_CASE("a chart that fits one page is the one file it always was") {
     CHECK(chart_page_path("out/danceplan.svg", 0, "overview") == "out/danceplan-overview.svg");
 }
 
-TEST_CASE("ffmpeg gets raw RGBA on stdin, the audio trimmed to the video, and bit-exact flags") {
+TEST_CASE("ffmpeg gets raw yuv420p on stdin, the audio trimmed to the video, and bit-exact flags") {
     EncoderOptions o;
     o.path = "out/.duet.mp4.partial";
     o.format = muxer_for("out/duet.mp4");
@@ -148,7 +150,11 @@ TEST_CASE("ffmpeg gets raw RGBA on stdin, the audio trimmed to the video, and bi
         return false;
     };
     CHECK(has("-s", "640x360"));
-    CHECK(has("-pix_fmt", "rgba"));
+    CHECK(has("-pix_fmt", "yuv420p"));
+    auto input_format = std::find(a.begin(), a.end(), "-pix_fmt");  // the first is the input's
+    REQUIRE(input_format != a.end());
+    CHECK(*(input_format + 1) == "yuv420p");
+    CHECK(std::find(a.begin(), a.end(), "rgba") == a.end());
     CHECK(has("-i", "pipe:0"));
     CHECK(has("-i", "song.wav"));
     CHECK(has("-map", "1:a"));
@@ -157,4 +163,30 @@ TEST_CASE("ffmpeg gets raw RGBA on stdin, the audio trimmed to the video, and bi
     CHECK(a.back() == o.path);
     CHECK(muxer_for("x.MKV") == "matroska");
     CHECK_THROWS_WITH_AS(muxer_for("x.gif"), doctest::Contains("expected one of"), Error);
+}
+
+TEST_CASE("a frame as yuv420p: BT.601 limited range, each chroma sample the mean of its 2 x 2 pixels") {
+    // 4 x 2 pixels: a white and a black column pair on the left, pure red on the right.
+    Image img(4, 2);
+    auto set = [&](int x, int y, uint8_t r, uint8_t g, uint8_t b) {
+        uint8_t* p = img.at(x, y);
+        p[0] = r, p[1] = g, p[2] = b, p[3] = 255;
+    };
+    for (int y = 0; y < 2; ++y) {
+        set(0, y, 255, 255, 255);
+        set(1, y, 0, 0, 0);
+        set(2, y, 255, 0, 0);
+        set(3, y, 255, 0, 0);
+    }
+    std::vector<uint8_t> yuv;
+    to_yuv420p(img, yuv);
+    REQUIRE(yuv.size() == 8 + 2 + 2);
+    // Y rows: white 235, black 16, red 81 (ITU-R BT.601's 16 + 65.481 R + 128.553 G + 24.966 B).
+    CHECK(std::vector<uint8_t>(yuv.begin(), yuv.begin() + 8) == std::vector<uint8_t>{235, 16, 81, 81, 235, 16, 81, 81});
+    // U then V: grey (the mean of white and black) is neutral; red is U 90, V 240.
+    CHECK(int(yuv[8]) == 128);
+    CHECK(int(yuv[9]) == 90);
+    CHECK(int(yuv[10]) == 128);
+    CHECK(int(yuv[11]) == 240);
+    CHECK_THROWS_WITH_AS(to_yuv420p(Image(3, 2), yuv), doctest::Contains("even"), Error);
 }

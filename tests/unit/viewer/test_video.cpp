@@ -156,6 +156,39 @@ TEST_CASE("the video holds one video and one audio stream, both of the song's le
     CHECK(bytes_of(o.video) == first);
 }
 
+TEST_CASE("the video's frames are the PNG frames, up to the encoder's loss" * doctest::test_suite("needs_ffmpeg")) {
+    // The encoder converts each frame to yuv420p itself (yuv.h): colours, plane order and rows
+    // must come out of ffmpeg's decoder as they went in. Moving dancers on the coloured floor.
+    require_context();
+    if (run_program("ffmpeg", {"-version"}) != 0) duet::test::skip("ffmpeg not installed (Debian's ffmpeg)");
+    Couple c;
+    c.leader = std::make_shared<Motion>(mannequin_motion(0, 0, 0, 2, 60, 1));
+    c.partner = std::make_shared<Motion>(mannequin_motion(kPartnerDistance, 0, 3.14159265, 2, 60, 1));
+    c.finish();
+    std::string dir = duet::test::temp_dir("viewer-video-frames");
+    RenderOptions o;
+    o.width = 320;
+    o.height = 180;
+    o.fps = 10;
+    o.to = 1.0;
+    o.audio = false;
+    o.frames = dir + "/drawn";
+    o.video = dir + "/v.mkv";
+    REQUIRE(render(c, o).frames == 10);
+    fs::create_directories(dir + "/decoded");
+    REQUIRE(run_program("ffmpeg", {"-v", "error", "-i", o.video, dir + "/decoded/%06d.png"}) == 0);
+    for (int i = 1; i <= 10; ++i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "%06d.png", i);
+        INFO("frame " << i);
+        Image drawn = decode_png(read_file(o.frames + "/frame_" + name), name);
+        Image decoded = decode_png(bytes_of(dir + "/decoded/" + name), name);
+        for (size_t k = 3; k < drawn.rgba.size(); k += 4) drawn.rgba[k] = 255;  // the video has no alpha (the HUD's box leaves some)
+        // 1.47 here; ffmpeg's own conversion from RGBA (before yuv.h) gave 1.63 on the same frames.
+        CHECK(mean_abs_difference(drawn, decoded) < 2.0);
+    }
+}
+
 TEST_CASE("bad render options are refused with a message that names them") {
     Couple c = still_couple();
     RenderOptions o;
