@@ -272,8 +272,9 @@ struct Renderer::Impl {
     GLuint floor_vao = 0, floor_vbo = 0;
     GLuint print_vao = 0, print_quad = 0, print_instances = 0;
     GLuint ui_vao = 0, ui_vbo = 0, atlas = 0;
-    GLuint body_vao = 0, body_vbo = 0, body_ibo = 0;
-    std::vector<float> sphere_data, cylinder_data, print_data, ui_data, body_data;
+    GLuint body_vao = 0, body_positions = 0, body_normals = 0, body_ibo = 0;
+    std::shared_ptr<const BodyMesh> indexed;  // the mesh whose triangles body_ibo holds (kept: its address stays unique)
+    std::vector<float> sphere_data, cylinder_data, print_data, ui_data;
     const Font& font = Font::builtin();
 };
 
@@ -316,16 +317,20 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
     glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(8 * sizeof(float)));
     glVertexAttribDivisor(3, 1);
 
-    // The bodies: posed positions and normals interleaved, streamed each frame; the solid
-    // shader's per-instance model matrix and colour are constant attributes (set per body).
+    // The bodies: posed positions and normals streamed each frame, each straight from the
+    // scene's array; the triangles only when the mesh changes (the partners share one). The
+    // solid shader's per-instance model matrix and colour are constant attributes (set per body).
+    static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
     glGenVertexArrays(1, &r.body_vao);
     glBindVertexArray(r.body_vao);
-    glGenBuffers(1, &r.body_vbo);
-    glBindBuffer(GL_ARRAY_BUFFER, r.body_vbo);
+    glGenBuffers(1, &r.body_positions);
+    glBindBuffer(GL_ARRAY_BUFFER, r.body_positions);
     glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    glGenBuffers(1, &r.body_normals);
+    glBindBuffer(GL_ARRAY_BUFFER, r.body_normals);
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
     glGenBuffers(1, &r.body_ibo);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r.body_ibo);
 
@@ -362,8 +367,8 @@ Renderer::~Renderer() {
     }
     GLuint vaos[] = {r.floor_vao, r.print_vao, r.ui_vao, r.body_vao};
     glDeleteVertexArrays(4, vaos);
-    GLuint bufs[] = {r.floor_vbo, r.print_quad, r.print_instances, r.ui_vbo, r.body_vbo, r.body_ibo};
-    glDeleteBuffers(6, bufs);
+    GLuint bufs[] = {r.floor_vbo, r.print_quad, r.print_instances, r.ui_vbo, r.body_positions, r.body_normals, r.body_ibo};
+    glDeleteBuffers(7, bufs);
     glDeleteTextures(1, &r.atlas);
     for (GLuint p : {r.solid, r.floor, r.print, r.ui}) glDeleteProgram(p);
 }
@@ -460,15 +465,15 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
     // Bodies: each one skinned mesh (duet/body_mesh.h), posed by the scene.
     glBindVertexArray(r.body_vao);
     for (const Body& b : scene.bodies) {
-        r.body_data.resize(b.positions.size() * 6);
-        for (size_t v = 0; v < b.positions.size(); ++v) {
-            std::memcpy(&r.body_data[v * 6], &b.positions[v], 3 * sizeof(float));
-            std::memcpy(&r.body_data[v * 6 + 3], &b.normals[v], 3 * sizeof(float));
+        glBindBuffer(GL_ARRAY_BUFFER, r.body_positions);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(b.positions.size() * sizeof(glm::vec3)), b.positions.data(), GL_STREAM_DRAW);
+        glBindBuffer(GL_ARRAY_BUFFER, r.body_normals);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(b.normals.size() * sizeof(glm::vec3)), b.normals.data(), GL_STREAM_DRAW);
+        if (r.indexed != b.mesh) {
+            glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(b.mesh->indices.size() * sizeof(uint32_t)), b.mesh->indices.data(),
+                         GL_STATIC_DRAW);
+            r.indexed = b.mesh;
         }
-        glBindBuffer(GL_ARRAY_BUFFER, r.body_vbo);
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(r.body_data.size() * sizeof(float)), r.body_data.data(), GL_STREAM_DRAW);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(b.mesh->indices.size() * sizeof(uint32_t)), b.mesh->indices.data(),
-                     GL_STREAM_DRAW);
         for (int c = 0; c < 4; ++c) glVertexAttrib4f(GLuint(2 + c), c == 0, c == 1, c == 2, c == 3);
         glVertexAttrib3f(6, b.colour.r, b.colour.g, b.colour.b);
         glDrawElements(GL_TRIANGLES, GLsizei(b.mesh->indices.size()), GL_UNSIGNED_INT, nullptr);
