@@ -40,6 +40,24 @@ void main() {
     gl_Position = view_proj * w;
 })";
 
+// The bodies' vertices are posed in world cm already (their model matrix would be the identity):
+// the solid shader's lighting without a per-vertex matrix and its inverse. Same values, bit for
+// bit, so the same pixels (tests/unit/viewer/test_render.cpp).
+const char* kBodyVS = R"(#version 330 core
+layout(location = 0) in vec3 pos;
+layout(location = 1) in vec3 normal;
+layout(location = 6) in vec3 colour;
+uniform mat4 view_proj;
+out vec3 v_normal;
+out vec3 v_colour;
+out vec3 v_world;
+void main() {
+    v_world = pos;
+    v_normal = normalize(normal);
+    v_colour = colour;
+    gl_Position = view_proj * vec4(pos, 1.0);
+})";
+
 const char* kSolidFS = R"(#version 330 core
 in vec3 v_normal;
 in vec3 v_colour;
@@ -267,7 +285,7 @@ glm::mat4 rotate_y_to(const glm::vec3& d) {
 } // namespace
 
 struct Renderer::Impl {
-    GLuint solid = 0, floor = 0, print = 0, ui = 0;
+    GLuint solid = 0, body = 0, floor = 0, print = 0, ui = 0;
     Mesh sphere, cylinder;
     GLuint floor_vao = 0, floor_vbo = 0;
     GLuint print_vao = 0, print_quad = 0, print_instances = 0;
@@ -281,6 +299,7 @@ struct Renderer::Impl {
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
     Impl& r = *impl_;
     r.solid = program(kSolidVS, kSolidFS, "solid");
+    r.body = program(kBodyVS, kSolidFS, "body");
     r.floor = program(kFloorVS, kFloorFS, "floor");
     r.print = program(kPrintVS, kPrintFS, "print");
     r.ui = program(kUiVS, kUiFS, "ui");
@@ -370,7 +389,7 @@ Renderer::~Renderer() {
     GLuint bufs[] = {r.floor_vbo, r.print_quad, r.print_instances, r.ui_vbo, r.body_positions, r.body_normals, r.body_ibo};
     glDeleteBuffers(7, bufs);
     glDeleteTextures(1, &r.atlas);
-    for (GLuint p : {r.solid, r.floor, r.print, r.ui}) glDeleteProgram(p);
+    for (GLuint p : {r.solid, r.body, r.floor, r.print, r.ui}) glDeleteProgram(p);
 }
 
 void Renderer::text(float x, float y, const std::string& s, const glm::vec3& colour, float scale) {
@@ -458,10 +477,12 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
         glDisable(GL_BLEND);
     }
 
-    glUseProgram(r.solid);
-    glUniformMatrix4fv(glGetUniformLocation(r.solid, "view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
-    glm::vec3 eye = camera.eye();
-    glUniform3fv(glGetUniformLocation(r.solid, "eye"), 1, glm::value_ptr(eye));
+    const glm::vec3 eye = camera.eye();
+    for (GLuint p : {r.solid, r.body}) {
+        glUseProgram(p);
+        glUniformMatrix4fv(glGetUniformLocation(p, "view_proj"), 1, GL_FALSE, glm::value_ptr(vp));
+        glUniform3fv(glGetUniformLocation(p, "eye"), 1, glm::value_ptr(eye));
+    }
     // Bodies: each one skinned mesh (duet/body_mesh.h), posed by the scene.
     glBindVertexArray(r.body_vao);
     for (const Body& b : scene.bodies) {
@@ -474,12 +495,12 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
                          GL_STATIC_DRAW);
             r.indexed = b.mesh;
         }
-        for (int c = 0; c < 4; ++c) glVertexAttrib4f(GLuint(2 + c), c == 0, c == 1, c == 2, c == 3);
         glVertexAttrib3f(6, b.colour.r, b.colour.g, b.colour.b);
         glDrawElements(GL_TRIANGLES, GLsizei(b.mesh->indices.size()), GL_UNSIGNED_INT, nullptr);
     }
 
     // The joined hands' links: each capsule is a cylinder and two spheres.
+    glUseProgram(r.solid);
     r.sphere_data.clear();
     r.cylinder_data.clear();
     for (const Capsule& c : scene.capsules) {
