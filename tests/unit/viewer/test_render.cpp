@@ -141,6 +141,40 @@ TEST_CASE("a reference image matches within a tolerance") {
     CHECK(mean_abs_difference(later, want) > 0.05);
 }
 
+// A frame of the video path (render(): no multisampling, the follow camera, the HUD, read back
+// through pixel buffers) against tests/unit/viewer/reference/video_frame_320x180.png, made and
+// updated as the reference above. Speed work on the renderer must not change a pixel: on llvmpipe
+// the frame must equal its reference exactly (checked when the reference was made: the renderer
+// of before the bodies' own buffers and shader drew this very image), elsewhere within the bounds.
+TEST_CASE("a video frame matches its reference, exactly on llvmpipe") {
+    require_context();
+    Couple c;
+    c.leader = std::make_shared<Motion>(mannequin_motion(0, 0, 0, 2, 60, 1));
+    c.partner = std::make_shared<Motion>(mannequin_motion(duet::kPartnerDistance, 0, 3.14159265358979, 2, 60, 1));
+    c.plan = std::make_shared<DancePlan>(plans::mambo_plan(1));
+    c.finish();
+    RenderOptions o = small(CameraPreset::Follow, true);
+    o.fps = 10;
+    o.from = 0.9;
+    o.to = 1.0;
+    o.frames = duet::test::temp_dir("viewer-video-reference");
+    RenderResult r = render(c, o);
+    REQUIRE(r.frames == 1);
+    Image img = decode_png(read_file(o.frames + "/frame_000001.png"), "frame_000001.png");
+    std::string ref = duet::test::source_dir() + "/tests/unit/viewer/reference/video_frame_320x180.png";
+    if (std::getenv("DUET_UPDATE_REFERENCE")) {
+        write_file_atomic(ref, encode_png(img, 9));
+        FAIL("DUET_UPDATE_REFERENCE: wrote " << ref << "; check it, then rerun without the variable");
+    }
+    REQUIRE_MESSAGE(std::filesystem::exists(ref), ref << " is missing: it is committed, never written by a test run");
+    Image want = decode_png(read_file(ref), ref);
+    const int differing = pixels_differing(img, want, 0);
+    MESSAGE(r.context << ": " << differing << " pixels differ from the reference");
+    if (r.context.find("llvmpipe") != std::string::npos) CHECK(differing == 0);
+    CHECK(mean_abs_difference(img, want) < kMeanBound);
+    CHECK(pixels_differing(img, want, 40) < kPixelBound);
+}
+
 // Both kinds of context must exist: the suite needs_egl_glfw (tests/unit/test_support.h).
 TEST_CASE("EGL and a hidden GLFW window under Xvfb draw the same picture" * doctest::test_suite("needs_egl_glfw")) {
     require_context();
