@@ -1,7 +1,8 @@
 // Headless rendering speed: one 1280 x 720 frame drawn and read back, with and without
 // multisampling, one frame at a time and overlapped through pixel buffers as viewer.render
-// reads them (frame); the PNG encoding of a frame; and viewer.render
-// itself making 10 s of video (drawing, read-back and ffmpeg all at once: video_10s).
+// reads them (frame); the PNG encoding of a frame; a frame's conversion to yuv420p; and
+// viewer.render itself making 10 s of video (drawing, read-back and ffmpeg all at once:
+// video_10s, with the CPU a frame costs).
 #include "context.h"
 #include "mannequin.h"
 #include "render.h"
@@ -12,7 +13,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <memory>
+
+#include <sys/resource.h>
 
 using namespace duet;
 using namespace duet::viewer;
@@ -65,6 +69,17 @@ void frame(benchmark::State& state) {
     state.SetLabel(ctx->describe());
 }
 
+// User and system CPU of this process and of its finished children (ffmpeg), in seconds.
+double cpu_seconds() {
+    double total = 0;
+    for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+        rusage u{};
+        getrusage(who, &u);
+        total += double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+    }
+    return total;
+}
+
 void video_10s(benchmark::State& state) {
     Couple c = couple();
     RenderOptions o;
@@ -72,6 +87,7 @@ void video_10s(benchmark::State& state) {
     o.to = 10;
     o.audio = false;
     int frames = 0;
+    const double cpu_before = cpu_seconds();
     for (auto _ : state) {
         try {
             frames += render(c, o).frames;
@@ -81,6 +97,9 @@ void video_10s(benchmark::State& state) {
         }
     }
     state.counters["frames/s"] = benchmark::Counter(double(frames), benchmark::Counter::kIsRate);
+    // On a shared machine the wall clock says little; the CPU a frame costs, drawing, read-back,
+    // conversion and ffmpeg together, says what a 2-core machine's wall time can reach.
+    state.counters["cpu ms/frame"] = 1000.0 * (cpu_seconds() - cpu_before) / std::max(1, frames);
 }
 
 void png(benchmark::State& state) {
