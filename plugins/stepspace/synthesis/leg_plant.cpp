@@ -299,7 +299,11 @@ PlantReport plant_feet(Motion& m, const DancerFootplan& plan, const PlantOptions
             drop[size_t(f)] = std::max(drop[size_t(f)], need);
         }
     }
-    drop = smooth_upper(drop, std::max(1, int(std::lround(0.12 / dt))));
+    // The drop eases in and out over 0.18 s either side: over 0.12 s, the long strides of the
+    // place changes (enchufla, cross-body lead) and the diagonal dipped the hips sharply enough
+    // to take the built-in duet's hips acceleration p99 over 1050 cm/s^2 (seed 11, 128 beats:
+    // 1056 -> 1027; seed 3 909 -> 867); wider (0.24) gained nothing more.
+    drop = smooth_upper(drop, std::max(1, int(std::lround(0.18 / dt))));
 
     // 4. Two-bone IK per leg and frame.
     const size_t nj = size_t(m.joints());
