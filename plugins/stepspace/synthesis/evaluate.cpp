@@ -2,6 +2,7 @@
 #include "evaluate.h"
 
 #include "contacts.h"
+#include "leg_plant.h"
 #include "steps.h"
 
 #include "duet/joints.h"
@@ -35,10 +36,11 @@ struct FootFrames {
 // rolls up onto its ball before lifting off (its ankle rising and moving back a few cm about a
 // still toe) does not slide; the ankle's path counted that roll as slide, which made the plant
 // flatten every heel rise. A flat foot skating moves both points, and counts.
-double contact_path_length(const FootFrames& foot, int a, int b) {
+// A pivot stance (`on_ball`) is measured at the ball (the toe) throughout: the foot turns about it.
+double contact_path_length(const FootFrames& foot, int a, int b, bool on_ball = false) {
     double len = 0;
     for (int f = std::max(a, 0); f < b && f + 1 < int(foot.ankle3.size()); ++f) {
-        const std::vector<glm::dvec3>& p = foot.toe3[size_t(f)].y < foot.ankle3[size_t(f)].y ? foot.toe3 : foot.ankle3;
+        const std::vector<glm::dvec3>& p = on_ball || foot.toe3[size_t(f)].y < foot.ankle3[size_t(f)].y ? foot.toe3 : foot.ankle3;
         const glm::dvec3 d = p[size_t(f + 1)] - p[size_t(f)];
         len += std::hypot(d.x, d.z);
     }
@@ -54,9 +56,11 @@ int frame_before(double t, double dt, int frames) { return std::clamp(int(std::f
 // down barely moves horizontally) or a frame after (the difference still sees the last moving
 // frame). The touch-down is the contact's first frame in which the foot is at rest: ankle
 // and toe within `kRest` cm (half a millimetre) of where they stand two frames into the
-// contact (the toe too, for a foot pivoting about its ankle).
+// contact (the toe too, for a foot pivoting about its ankle). A pivot (`on_ball`) is at rest
+// when its ball is: its ankle swings round the ball all through the stance.
 constexpr double kRest = 0.05;
-int contact_onset(const std::vector<glm::dvec3>& ankle, const std::vector<glm::dvec3>& toe, const Contact& c) {
+int contact_onset(const std::vector<glm::dvec3>& ankle_path, const std::vector<glm::dvec3>& toe, const Contact& c, bool on_ball = false) {
+    const std::vector<glm::dvec3>& ankle = on_ball ? toe : ankle_path;
     // A foot that comes down gently is low and slow (in contact for the detector) a few frames
     // before it stops: the reference is the first frame from two into the contact on at which
     // it stands still for a frame.
@@ -132,14 +136,29 @@ DancerEvaluation evaluate_dancer(const Motion& m, const DancerFootplan* plan, co
     Stat slide;
     if (plan) {
         Stat place, heading, timing;
-        for (const Footstep& s : plan->steps) {
+        const std::vector<bool> pivot = pivot_steps(*plan);
+        for (size_t i = 0; i < plan->steps.size(); ++i) {
+            const Footstep& s = plan->steps[i];
             const FootFrames& ff = feet[int(s.foot)];
             const int f = frame_after(s.touch_down, dt, n);
-            place.add(glm::length(ff.ankle[size_t(f)] - glm::dvec2(s.f1.x, s.f1.z)));
-            heading.add(std::abs(wrap_angle(ff.yaw[size_t(f)] - s.f1.yaw)) / kDeg);
+            if (pivot[i]) {
+                // A pivot lands short of f1's heading and turns on its ball (leg_plant.h):
+                // the ball at touch-down against the pivot's footprint, the heading at the
+                // stance's end (the last frame before the foot's next lift-off) against f1's.
+                const double reach = ball_reach(sk.joints[size_t(legs[int(s.foot)].toe)].offset);
+                const glm::dvec3& toe = ff.toe3[size_t(f)];
+                place.add(glm::length(glm::dvec2(toe.x, toe.z) - pivot_ball(s.f1, pivot_floor_turn(s), reach)));
+                int end = n - 1;
+                for (size_t k = i + 1; k < plan->steps.size(); ++k)
+                    if (plan->steps[k].foot == s.foot) { end = frame_before(plan->steps[k].lift_off, dt, n); break; }
+                heading.add(std::abs(wrap_angle(ff.yaw[size_t(end)] - s.f1.yaw)) / kDeg);
+            } else {
+                place.add(glm::length(ff.ankle[size_t(f)] - glm::dvec2(s.f1.x, s.f1.z)));
+                heading.add(std::abs(wrap_angle(ff.yaw[size_t(f)] - s.f1.yaw)) / kDeg);
+            }
             double best = 1e300, signed_best = kNotMeasured;
             for (const Contact& c : contacts) {
-                const double d = c.foot == s.foot ? contact_onset(ff.ankle3, ff.toe3, c) * dt - s.touch_down : 1e300;
+                const double d = c.foot == s.foot ? contact_onset(ff.ankle3, ff.toe3, c, pivot[i]) * dt - s.touch_down : 1e300;
                 if (std::abs(d) < best) best = std::abs(d), signed_best = d;
             }
             ev.timing_ms.push_back(best <= 0.25 ? signed_best * 1000 : kNotMeasured);
@@ -156,12 +175,15 @@ DancerEvaluation evaluate_dancer(const Motion& m, const DancerFootplan* plan, co
         // Planned stances of each foot: from time 0 or a touch-down to the next lift-off.
         for (int s = 0; s < 2; ++s) {
             double from = 0;
-            for (const Footstep& st : plan->steps) {
+            bool on_ball = false;
+            for (size_t i = 0; i < plan->steps.size(); ++i) {
+                const Footstep& st = plan->steps[i];
                 if (int(st.foot) != s) continue;
-                slide.add(contact_path_length(feet[s], frame_after(from, dt, n), frame_before(st.lift_off, dt, n)));
+                slide.add(contact_path_length(feet[s], frame_after(from, dt, n), frame_before(st.lift_off, dt, n), on_ball));
                 from = st.touch_down;
+                on_ball = pivot[i];
             }
-            slide.add(contact_path_length(feet[s], frame_after(from, dt, n), n - 1));
+            slide.add(contact_path_length(feet[s], frame_after(from, dt, n), n - 1, on_ball));
         }
     } else {
         Stat beat;

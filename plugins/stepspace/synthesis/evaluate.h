@@ -3,6 +3,9 @@
 // Per dancer, against its footplan (when given):
 //  - placement at touch-down: at the first frame at or after each planned touch-down, the
 //    foot's floor placement (the ankle projected on the floor; heading of ankle -> toe) against f1;
+//    a pivot step (duet::pivot_steps), which lands short of f1's heading and turns on its ball
+//    (leg_plant.h), is placed by its ball: the toe at touch-down against pivot_ball(f1), and
+//    its heading is taken at the stance's end (the last frame before the foot's next lift-off);
 //  - touch-down timing: the touch-down found in the motion by footstep detection
 //    (contacts.h, thresholds from the motion itself), the contact of that foot starting nearest
 //    the plan's, against the beat's time; steps with no contact starting within 0.25 s count as
@@ -12,7 +15,8 @@
 //    a central difference);
 //  - slide: the horizontal path length of the foot's contact point (per frame, the lower of ankle
 //    and toe) during each planned stance (the frames from a touch-down, or time 0, to the foot's
-//    next lift-off, or the end): a heel rising about a still ball does not slide.
+//    next lift-off, or the end): a heel rising about a still ball does not slide. A pivot
+//    stance's is the ball's (the toe's) path throughout: a foot turning on it does not slide.
 // Without a footplan (reference clips) the stances are the detected contacts, and with a song
 // each contact's start is compared with its nearest beat.
 // Always: root drift (the root's horizontal distance from its first to its last frame), root

@@ -30,6 +30,10 @@ struct Plant {
     glm::dvec3 ankle;            // the held ankle
     glm::dquat foot;             // the held world orientation of the foot
     glm::dquat source;           // the motion's foot at mid-stance, which `foot` is turned from
+    // A pivot (duet::pivot_steps): the foot lands `turn` radians short of the footprint's
+    // heading and turns about its ball, heel up, to the footprint's heading (leg_plant.h).
+    bool pivot = false;
+    double turn = 0;
 };
 
 // The pose of a planted foot at time t. Up to mid-stance it is the held pose. From there on it
@@ -43,23 +47,36 @@ constexpr double kMaxHeelRise = 50 * M_PI / 180;
 struct HeldAt {
     glm::dvec3 ankle;
     glm::dquat foot;
+    glm::dvec3 spin{0.0};  // how far a pivot's turn has moved the ankle round the ball
 };
 double pitch_down(const glm::dvec3& v) { return std::atan2(-v.y, std::hypot(v.x, v.z)); }
 HeldAt held_at(const Plant& p, const glm::dquat& motion_foot, const glm::dvec3& toe_offset, double t) {
-    if (t <= 0.5 * (p.from + p.to)) return {p.ankle, p.foot};
-    const double rise = std::min(kMaxHeelRise, pitch_down(motion_foot * toe_offset) - pitch_down(p.source * toe_offset));
-    if (!(rise > 0)) return {p.ankle, p.foot};
+    double rise = 0;
+    if (t > 0.5 * (p.from + p.to)) rise = std::min(kMaxHeelRise, pitch_down(motion_foot * toe_offset) - pitch_down(p.source * toe_offset));
+    if (p.pivot) rise = std::max(rise, kPivotHeelRise);
+    HeldAt h{p.ankle, p.foot};
     const glm::dvec3 ball = p.foot * toe_offset;  // from the ankle
     const glm::dvec3 side = glm::cross(kUp, glm::dvec3(ball.x, 0, ball.z));
-    if (glm::length(side) < 1e-9) return {p.ankle, p.foot};
-    const glm::dquat r = glm::angleAxis(rise, glm::normalize(side));
-    return {p.ankle + ball - r * ball, glm::normalize(r * p.foot)};
+    if (rise > 0 && glm::length(side) > 1e-9) {
+        const glm::dquat r = glm::angleAxis(rise, glm::normalize(side));
+        h = {p.ankle + ball - r * ball, glm::normalize(r * p.foot)};
+    }
+    if (p.pivot) {
+        // About the vertical through the ball: from the landing heading to the footprint's.
+        const double u = smoothstep((t - p.from) / std::max(1e-6, std::min(kPivotMaxTime, p.to - p.from)));
+        const glm::dquat y = glm::angleAxis(-p.turn * (1 - u), kUp);
+        const glm::dvec3 b = p.ankle + ball;
+        const glm::dvec3 turned = b + y * (h.ankle - b);
+        h = {turned, glm::normalize(y * h.foot), turned - h.ankle};
+    }
+    return h;
 }
 
 // Where a foot must be at each frame: the ankle and the foot's world orientation.
 struct FootTarget {
     std::vector<glm::dvec3> ankle;
     std::vector<glm::dquat> foot;
+    std::vector<glm::dvec3> spin;  // HeldAt::spin, eased through the swings: the root ignores it
 };
 
 // The leg at any time: ankle and foot orientation interpolated between frames.
@@ -91,12 +108,16 @@ double path_length(const std::vector<LegFrame>& leg, double dt, double a, double
 // touch-down and the next lift-off, after the last touch-down.
 std::vector<Plant> plants_of(const DancerFootplan& plan, Foot foot, double duration) {
     std::vector<Plant> out;
+    const std::vector<bool> pivot = pivot_steps(plan);
     Plant p{0, duration, foot == Foot::Left ? plan.left : plan.right, {}, {}, {}};
-    for (const Footstep& s : plan.steps) {
+    for (size_t i = 0; i < plan.steps.size(); ++i) {
+        const Footstep& s = plan.steps[i];
         if (s.foot != foot) continue;
         p.to = s.lift_off;
         out.push_back(p);
         p = Plant{s.touch_down, duration, s.f1, {}, {}, {}};
+        p.pivot = pivot[i];
+        p.turn = pivot[i] ? pivot_floor_turn(s) : 0;
     }
     out.push_back(p);
     return out;
@@ -104,6 +125,7 @@ std::vector<Plant> plants_of(const DancerFootplan& plan, Foot foot, double durat
 
 // Fills in the held pose of each plant: the foot as the motion has it at mid-stance, turned to
 // the footprint's heading, with its lowest point on the ground, the ankle over the footprint.
+// A pivot's footprint is its ball (pivot_ball): the held ankle is set back from it along the foot.
 void hold_poses(std::vector<Plant>& plants, const std::vector<LegFrame>& leg, const glm::dvec3& toe_offset, double ground, double dt) {
     for (Plant& p : plants) {
         const glm::dquat mid = leg_at(leg, dt, 0.5 * (p.from + p.to)).foot;
@@ -112,6 +134,11 @@ void hold_poses(std::vector<Plant>& plants, const std::vector<LegFrame>& leg, co
         p.foot = glm::normalize(glm::angleAxis(turn, kUp) * mid);
         const double toe_drop = std::min(0.0, (p.foot * toe_offset).y);
         p.ankle = {p.at.x, ground - toe_drop, p.at.z};
+        if (p.pivot) {
+            const glm::dvec2 b = pivot_ball(p.at, p.turn, ball_reach(toe_offset));
+            const glm::dvec3 ball = p.foot * toe_offset;
+            p.ankle = {b.x - ball.x, p.ankle.y, b.y - ball.z};
+        }
     }
 }
 
@@ -121,6 +148,7 @@ FootTarget foot_targets(const std::vector<LegFrame>& leg, const std::vector<Plan
     FootTarget out;
     out.ankle.resize(size_t(n));
     out.foot.resize(size_t(n));
+    out.spin.assign(size_t(n), glm::dvec3(0.0));
     size_t k = 0;
     for (int f = 0; f < n; ++f) {
         const double t = f * dt;
@@ -130,6 +158,7 @@ FootTarget foot_targets(const std::vector<LegFrame>& leg, const std::vector<Plan
             const HeldAt h = held_at(held, leg[size_t(f)].foot, toe_offset, t);
             out.ankle[size_t(f)] = h.ankle;
             out.foot[size_t(f)] = h.foot;
+            out.spin[size_t(f)] = h.spin;
             continue;
         }
         // In the air between plant k and k + 1.
@@ -149,6 +178,7 @@ FootTarget foot_targets(const std::vector<LegFrame>& leg, const std::vector<Plan
         const glm::dquat r0 = glm::normalize(from.foot * glm::inverse(lift.foot)), r1 = glm::normalize(to.foot * glm::inverse(touch.foot));
         out.ankle[size_t(f)] = leg[size_t(f)].ankle + (1 - u) * e0 + u * e1;
         out.foot[size_t(f)] = glm::normalize(slerp_short(r0, r1, u) * leg[size_t(f)].foot);
+        out.spin[size_t(f)] = (1 - u) * from.spin + u * to.spin;
     }
     // Swings that stay too low get a bump.
     for (size_t p = 0; p + 1 < plants.size(); ++p) {
@@ -210,6 +240,15 @@ template <class T> std::vector<T> box_twice(std::vector<T> v, int r) {
 }
 
 } // namespace
+
+double ball_reach(const glm::dvec3& toe_offset) { return std::hypot(toe_offset.x, toe_offset.z); }
+
+double pivot_floor_turn(const Footstep& s) { return kPivotFloorShare * foot_turn(s); }
+
+glm::dvec2 pivot_ball(const FootPlacement& f1, double turn, double reach) {
+    const glm::dvec3 d = direction_of_yaw(f1.yaw - 0.5 * turn);
+    return {f1.x + reach * d.x, f1.z + reach * d.z};
+}
 
 PlantReport plant_feet(Motion& m, const DancerFootplan& plan, const PlantOptions& o) {
     PlantReport report;
@@ -277,7 +316,8 @@ PlantReport plant_feet(Motion& m, const DancerFootplan& plan, const PlantOptions
     for (int f = 0; f < n; ++f) {
         glm::dvec2 c(0.0);
         for (int s = 0; s < 2; ++s) {
-            const glm::dvec3 d = target[s].ankle[size_t(f)] - leg[s][size_t(f)].ankle;
+            // A pivot's heel swinging round its ball does not carry the hips with it.
+            const glm::dvec3 d = target[s].ankle[size_t(f)] - target[s].spin[size_t(f)] - leg[s][size_t(f)].ankle;
             c += 0.5 * glm::dvec2(d.x, d.z);
         }
         shift[size_t(f)] = c;

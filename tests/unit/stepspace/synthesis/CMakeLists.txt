@@ -7,7 +7,7 @@ if(TARGET duet_danceplan_core)
 endif()
 duet_add_test(synthesis_tests
   SOURCES test_footplan_csv.cpp test_step_warp.cpp test_synthesis.cpp test_evaluate.cpp test_naturalness.cpp
-          test_synthesis_follows.cpp test_synthesis_smooth.cpp
+          test_synthesis_follows.cpp test_synthesis_smooth.cpp test_synthesis_pivot.cpp
   LIBS ${SYNTHESIS_TEST_LIBS}
   NEEDS mocap)
 if(SYNTHESIS_TEST_DEFS)
